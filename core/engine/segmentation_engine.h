@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/engine/segmentation_result.h"
+#include "core/features/feature_matrix.h"
+#include "core/graph/banded_matrix.h"
+#include "core/progress.h"
+#include "core/skeleton/clip.h"
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace motioncuts {
+
+/// Runs the whole pipeline on one clip and caches each stage, so that a sigma change
+/// reuses the features and frame similarities, and a K change reuses the graph W.
+/// Thread-safe: calls are serialised internally; run it from one worker thread.
+class SegmentationEngine {
+public:
+    explicit SegmentationEngine(std::shared_ptr<const Clip> clip);
+    ~SegmentationEngine();
+
+    const Clip& clip() const { return *m_clip; }
+
+    /// Segments the clip. Throws std::invalid_argument on impossible params (k < 1,
+    /// sigma <= 0, fps <= 0); a cancelled run returns status Cancelled.
+    SegmentationResult run(const SegmentationParams& params, const ProgressCallback& progress = {});
+
+    /// Features at the params' working rate and feature set (cached).
+    std::shared_ptr<const FeatureMatrix> features(const SegmentationParams& params, const ProgressCallback& progress = {});
+
+    /// The motion similarity graph W for these params (cached; sigma as given, not auto).
+    std::shared_ptr<const BandedMatrix> graph(const SegmentationParams& params, const ProgressCallback& progress = {});
+
+    /// w(i, i+1) for every working frame i (size frames-1): the paper's Fig. 8(A) curve.
+    std::vector<float> neighbourSimilarity(const SegmentationParams& params);
+
+    /// Source frame number of each working frame.
+    std::vector<int> workingFrameNumbers(const SegmentationParams& params);
+
+private:
+    struct Cache;
+    std::shared_ptr<const Clip> m_clip;
+    std::unique_ptr<Cache> m_cache;
+    std::recursive_mutex m_mutex;
+};
+
+} // namespace motioncuts

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/features/feature_set.h"
+#include "core/segment/method.h"
+
+namespace motioncuts {
+
+/// Everything that decides a segmentation. Times are in working frames unless named
+/// *Seconds; the working rate is `workingFps` (the paper: 30 fps from 120 fps sources).
+struct SegmentationParams {
+    Method method = Method::Exact;
+    FeatureSet featureSet = FeatureSet::Windowed;
+    double workingFps = 30.0;        ///< frames per second the clip is resampled to
+    double sigmaFrames = 150.0;      ///< temporal proximity sigma, in working frames
+    int k = 7;                       ///< number of segments
+    bool autoSigma = false;          ///< choose sigma from the data (sigmaFrames ignored)
+    bool autoK = false;              ///< choose K from the data (k ignored)
+    double minSegmentSeconds = 1.0;  ///< shortest segment the ncut solvers may report
+
+    double sigmaSeconds() const { return sigmaFrames / workingFps; }
+    bool operator==(const SegmentationParams&) const = default;
+};
+
+} // namespace motioncuts

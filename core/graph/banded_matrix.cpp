@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#include "core/graph/banded_matrix.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace motioncuts {
+
+BandedMatrix::BandedMatrix(int size, int bandwidth)
+    : m_size(size)
+    , m_bandwidth(std::min(bandwidth, std::max(size - 1, 0)))
+{
+    if (size < 0 || bandwidth < 0)
+        throw std::invalid_argument("BandedMatrix: negative size " + std::to_string(size) + " or bandwidth "
+                                    + std::to_string(bandwidth));
+    m_values.assign(std::size_t(m_size) * std::size_t(stride()), 0.0f);
+}
+
+void BandedMatrix::multiply(const double* x, double* y) const
+{
+    std::fill(y, y + m_size, 0.0);
+    const int b = m_bandwidth;
+    for (int i = 0; i < m_size; ++i) {
+        const float* row = upperRow(i);
+        const int last = std::min(b, m_size - 1 - i);
+        double acc = double(row[0]) * x[i];
+        const double xi = x[i];
+        // Upper part contributes to y[i]; its mirror contributes to y[i + o].
+        for (int o = 1; o <= last; ++o) {
+            const double v = row[o];
+            acc += v * x[i + o];
+            y[i + o] += v * xi;
+        }
+        y[i] += acc;
+    }
+}
+
+std::vector<double> BandedMatrix::rowSums() const
+{
+    std::vector<double> ones(std::size_t(m_size), 1.0);
+    std::vector<double> sums(std::size_t(m_size), 0.0);
+    multiply(ones.data(), sums.data());
+    return sums;
+}
+
+} // namespace motioncuts
