@@ -2,6 +2,7 @@
 # Subcommands live in a library so tests can call them in-process; main.cpp only dispatches.
 add_library(motioncuts_cli_commands STATIC
     arguments.cpp
+    clip_options.cpp
     info_command.cpp
     export_command.cpp
     segment_command.cpp

@@ -1,11 +1,52 @@
 // SPDX-License-Identifier: MIT
+#include "arguments.h"
+#include "clip_options.h"
 #include "command.h"
+
+#include "core/engine/result_export.h"
+#include "core/engine/segmentation_engine.h"
+#include "core/io/cuts_writer.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
 
 namespace motioncuts::cli {
 
-int runSegment(const std::vector<std::string>&, std::ostream&)
+int runSegment(const std::vector<std::string>& args, std::ostream& out)
 {
-    throw UsageError{"'segment' is not implemented yet"};
+    const Arguments a(args, {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment"},
+                      {"auto", "auto-sigma", "auto-k", "force"});
+    if (a.positionals().size() != 1)
+        throw UsageError{"segment takes exactly one CLIP.amc"};
+    const std::string outPath = a.required("out");
+    const std::string extension = std::filesystem::path(outPath).extension().string();
+    if (extension != ".csv" && extension != ".json")
+        throw UsageError{"--out must end in .csv or .json, got '" + outPath + "'"};
+
+    const SegmentationParams params = segmentationParamsFrom(a);
+    const auto clip = std::make_shared<const Clip>(loadClipFrom(a, a.positionals()[0]));
+    SegmentationEngine engine(clip);
+    const SegmentationResult result = engine.run(params);
+    if (result.status == SegmentationStatus::Cancelled)
+        throw std::runtime_error("segmentation was cancelled");
+
+    const Motion& motion = clip->motion;
+    const auto segments = toCutSegments(result, motion.firstFrame, motion.frameNumber(motion.frameCount() - 1));
+    WriteOptions options;
+    options.overwrite = a.has("force");
+    if (extension == ".csv")
+        writeCutsCsv(outPath, segments, options);
+    else
+        writeCutsJson(outPath, segments, describeResult(result, clip->amcPath, motion.fps), options);
+
+    out << segments.size() << " segments (" << methodName(result.params.method) << ", sigma "
+        << result.params.sigmaFrames << " frames = " << result.params.sigmaSeconds() << " s at "
+        << result.params.workingFps << " fps, K " << result.params.k << ", Ncut " << result.ncutValue << ", "
+        << result.seconds * 1000.0 << " ms) -> " << outPath << '\n';
+    for (const std::string& warning : result.warnings)
+        std::cerr << "warning: " << warning << '\n';
+    return ExitOk;
 }
 
 } // namespace motioncuts::cli

@@ -1,0 +1,345 @@
+// SPDX-License-Identifier: MIT
+#include "core/features/feature_extractor.h"
+
+#include "core/features/quaternion_features.h"
+#include "core/skeleton/forward_kinematics.h"
+
+#include <Eigen/Eigenvalues>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace motioncuts {
+
+namespace {
+
+/// A block of columns that is scaled as a whole (unit total variance).
+struct Block {
+    Eigen::MatrixXd values;
+    std::vector<std::string> names;
+};
+
+void checkCancelled(const ProgressCallback& progress, double fraction)
+{
+    if (!reportProgress(progress, fraction))
+        throw OperationCancelled{};
+}
+
+/// Standardises the block's columns (dropping constant ones), then divides by
+/// sqrt(columns) so the block's total variance is 1.
+void normaliseBlock(Block& block)
+{
+    FeatureMatrix tmp;
+    tmp.values = std::move(block.values);
+    tmp.names = std::move(block.names);
+    FeatureExtractor::standardiseColumns(tmp);
+    if (tmp.values.cols() > 0)
+        tmp.values /= std::sqrt(double(tmp.values.cols()));
+    block.values = std::move(tmp.values);
+    block.names = std::move(tmp.names);
+}
+
+FeatureMatrix concatenate(std::vector<Block>& blocks, int rows)
+{
+    Eigen::Index cols = 0;
+    for (const Block& b : blocks)
+        cols += b.values.cols();
+    FeatureMatrix out;
+    out.values.resize(rows, cols);
+    Eigen::Index at = 0;
+    for (Block& b : blocks) {
+        out.values.middleCols(at, b.values.cols()) = b.values;
+        at += b.values.cols();
+        out.names.insert(out.names.end(), b.names.begin(), b.names.end());
+    }
+    return out;
+}
+
+/// Rotation about world Y that turns the root's facing direction onto +Z.
+glm::dmat3 headingInverse(const glm::dmat3& rootRotation)
+{
+    const glm::dvec3 forward = rootRotation * glm::dvec3(0.0, 0.0, 1.0);
+    const double yaw = std::atan2(forward.x, forward.z);
+    const double c = std::cos(-yaw), s = std::sin(-yaw);
+    // Column-major: rotation by -yaw about Y.
+    return glm::dmat3(glm::dvec3(c, 0.0, -s), glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(s, 0.0, c));
+}
+
+double yawOf(const glm::dmat3& rootRotation)
+{
+    const glm::dvec3 forward = rootRotation * glm::dvec3(0.0, 0.0, 1.0);
+    return std::atan2(forward.x, forward.z);
+}
+
+struct PoseSamples {
+    std::vector<glm::dvec3> positions; // rows x joints, metres
+    std::vector<glm::dmat3> rootRotations;
+    int joints = 0;
+};
+
+PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const ProgressCallback& progress)
+{
+    const ForwardKinematics fk(clip.skeleton);
+    PoseSamples poses;
+    poses.joints = int(clip.skeleton.bones.size());
+    poses.positions.resize(rows.size() * size_t(poses.joints));
+    poses.rootRotations.resize(rows.size());
+    std::vector<glm::dmat3> rotations(size_t(poses.joints));
+    for (size_t i = 0; i < rows.size(); ++i) {
+        if (i % 256 == 0)
+            checkCancelled(progress, 0.5 * double(i) / double(rows.size()));
+        fk.computeFrame(clip.motion.frame(rows[i]), clip.motion.anglesInDegrees,
+                        std::span<glm::dvec3>(poses.positions.data() + i * size_t(poses.joints), size_t(poses.joints)),
+                        rotations);
+        poses.rootRotations[i] = rotations[0];
+    }
+    return poses;
+}
+
+FeatureMatrix rootDistances(const Clip& clip, const std::vector<int>& rows, const ProgressCallback& progress)
+{
+    const PoseSamples poses = samplePoses(clip, rows, progress);
+    const int n = int(rows.size());
+    const int joints = poses.joints;
+    FeatureMatrix f;
+    f.values.resize(n, joints - 1);
+    for (int i = 0; i < n; ++i) {
+        const glm::dvec3* p = poses.positions.data() + size_t(i) * size_t(joints);
+        for (int j = 1; j < joints; ++j)
+            f.values(i, j - 1) = glm::length(p[j] - p[0]);
+    }
+    for (int j = 1; j < joints; ++j)
+        f.names.push_back("dist_" + clip.skeleton.bones[size_t(j)].name);
+    return f;
+}
+
+FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double fps, const ProgressCallback& progress)
+{
+    const Skeleton& skeleton = clip.skeleton;
+    const Motion& motion = clip.motion;
+    const int n = int(rows.size());
+    const std::vector<int> offsets = skeleton.channelOffsets();
+    const double toRadians = motion.anglesInDegrees ? std::numbers::pi / 180.0 : 1.0;
+
+    // Block 1: sin/cos of every non-root rotation dof (wrap-free angle representation).
+    std::vector<int> angleChannels;
+    Block angles;
+    for (size_t b = 1; b < skeleton.bones.size(); ++b) {
+        const Bone& bone = skeleton.bones[b];
+        for (size_t d = 0; d < bone.dofs.size(); ++d) {
+            if (!isRotation(bone.dofs[d]))
+                continue;
+            angleChannels.push_back(offsets[b] + int(d));
+            const std::string name = bone.name + "." + std::string(channelName(bone.dofs[d]));
+            angles.names.push_back("sin " + name);
+            angles.names.push_back("cos " + name);
+        }
+    }
+    angles.values.resize(n, Eigen::Index(2 * angleChannels.size()));
+    for (int i = 0; i < n; ++i) {
+        const auto frame = motion.frame(rows[size_t(i)]);
+        for (size_t c = 0; c < angleChannels.size(); ++c) {
+            const double a = frame[size_t(angleChannels[c])] * toRadians;
+            angles.values(i, Eigen::Index(2 * c)) = std::sin(a);
+            angles.values(i, Eigen::Index(2 * c + 1)) = std::cos(a);
+        }
+    }
+
+    // Blocks 2 and 3 need poses: root attitude and height; velocities in the heading frame.
+    const PoseSamples poses = samplePoses(clip, rows, progress);
+    const int joints = poses.joints;
+    Block attitude;
+    attitude.values.resize(n, 7);
+    attitude.names = {"root up.x", "root up.y", "root up.z", "root fwd.x", "root fwd.y", "root fwd.z", "root height"};
+    std::vector<glm::dmat3> inverseHeading(size_t(n));
+    for (int i = 0; i < n; ++i) {
+        inverseHeading[size_t(i)] = headingInverse(poses.rootRotations[size_t(i)]);
+        const glm::dmat3 local = inverseHeading[size_t(i)] * poses.rootRotations[size_t(i)];
+        const glm::dvec3 up = local * glm::dvec3(0, 1, 0);
+        const glm::dvec3 fwd = local * glm::dvec3(0, 0, 1);
+        attitude.values.row(i) << up.x, up.y, up.z, fwd.x, fwd.y, fwd.z, poses.positions[size_t(i) * size_t(joints)].y;
+    }
+
+    // Central differences at the working rate; one-sided at the ends.
+    Block velocity;
+    velocity.values.resize(n, Eigen::Index(3 * (joints - 1) + 4));
+    for (int j = 1; j < joints; ++j)
+        for (const char* axis : {"x", "y", "z"})
+            velocity.names.push_back("vel " + skeleton.bones[size_t(j)].name + "." + axis);
+    velocity.names.insert(velocity.names.end(), {"root vel.x", "root vel.y", "root vel.z", "yaw rate"});
+    auto relative = [&](int i, int j) {
+        const glm::dvec3* p = poses.positions.data() + size_t(i) * size_t(joints);
+        return inverseHeading[size_t(i)] * (p[j] - p[0]);
+    };
+    for (int i = 0; i < n; ++i) {
+        const int a = std::max(0, i - 1), b = std::min(n - 1, i + 1);
+        const double dt = b > a ? double(b - a) / fps : 1.0;
+        for (int j = 1; j < joints; ++j) {
+            const glm::dvec3 v = (relative(b, j) - relative(a, j)) / dt;
+            velocity.values.row(i).segment(3 * (j - 1), 3) << v.x, v.y, v.z;
+        }
+        const glm::dvec3 rootDelta = poses.positions[size_t(b) * size_t(joints)] - poses.positions[size_t(a) * size_t(joints)];
+        const glm::dvec3 rootVelocity = inverseHeading[size_t(i)] * rootDelta / dt;
+        double dyaw = yawOf(poses.rootRotations[size_t(b)]) - yawOf(poses.rootRotations[size_t(a)]);
+        dyaw = std::remainder(dyaw, 2.0 * std::numbers::pi);
+        velocity.values.row(i).tail(4) << rootVelocity.x, rootVelocity.y, rootVelocity.z, dyaw / dt;
+    }
+
+    std::vector<Block> blocks{std::move(angles), std::move(attitude), std::move(velocity)};
+    for (Block& b : blocks)
+        normaliseBlock(b);
+    return concatenate(blocks, n);
+}
+
+/// Mean and standard deviation of every column over a centred window (clipped at the ends),
+/// from prefix sums: O(n * d) whatever the window.
+FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSeconds)
+{
+    const Eigen::Index n = base.values.rows(), d = base.values.cols();
+    const int half = std::max(1, int(std::lround(0.5 * windowSeconds * fps)));
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(n + 1, d), sumSq = Eigen::MatrixXd::Zero(n + 1, d);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        sum.row(i + 1) = sum.row(i) + base.values.row(i);
+        sumSq.row(i + 1) = sumSq.row(i) + base.values.row(i).array().square().matrix();
+    }
+    Block mean, spread;
+    mean.values.resize(n, d);
+    spread.values.resize(n, d);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Index a = std::max<Eigen::Index>(0, i - half), b = std::min<Eigen::Index>(n, i + half + 1);
+        const double count = double(b - a);
+        const Eigen::RowVectorXd m = (sum.row(b) - sum.row(a)) / count;
+        const Eigen::RowVectorXd m2 = (sumSq.row(b) - sumSq.row(a)) / count;
+        mean.values.row(i) = m;
+        spread.values.row(i) = (m2 - m.array().square().matrix()).cwiseMax(0.0).cwiseSqrt();
+    }
+    for (const std::string& name : base.names) {
+        mean.names.push_back("mean " + name);
+        spread.names.push_back("std " + name);
+    }
+    std::vector<Block> blocks{std::move(mean), std::move(spread)};
+    for (Block& b : blocks)
+        normaliseBlock(b);
+    return concatenate(blocks, int(n));
+}
+
+} // namespace
+
+std::vector<int> FeatureExtractor::sampleRows(int frameCount, double sourceFps, double workingFps)
+{
+    if (!(sourceFps > 0.0) || !(workingFps > 0.0))
+        throw std::invalid_argument("frame rates must be positive (source " + std::to_string(sourceFps)
+                                    + " fps, working " + std::to_string(workingFps) + " fps)");
+    std::vector<int> rows;
+    if (frameCount <= 0)
+        return rows;
+    // A working rate above the source rate would only duplicate frames.
+    const double step = std::max(1.0, sourceFps / workingFps);
+    rows.reserve(size_t(frameCount / step) + 1);
+    for (double t = 0.0; std::lround(t) < frameCount; t += step)
+        rows.push_back(int(std::lround(t)));
+    return rows;
+}
+
+void FeatureExtractor::standardiseColumns(FeatureMatrix& features, double epsilon)
+{
+    Eigen::MatrixXd& x = features.values;
+    const Eigen::Index n = x.rows();
+    if (n == 0)
+        return;
+    std::vector<Eigen::Index> kept;
+    for (Eigen::Index c = 0; c < x.cols(); ++c) {
+        const double mean = x.col(c).mean();
+        x.col(c).array() -= mean;
+        const double sd = std::sqrt(x.col(c).squaredNorm() / double(n));
+        if (sd > epsilon) {
+            x.col(c) /= sd;
+            kept.push_back(c);
+        }
+    }
+    if (Eigen::Index(kept.size()) == x.cols())
+        return;
+    Eigen::MatrixXd reduced(n, Eigen::Index(kept.size()));
+    std::vector<std::string> names;
+    for (size_t k = 0; k < kept.size(); ++k) {
+        reduced.col(Eigen::Index(k)) = x.col(kept[k]);
+        if (size_t(kept[k]) < features.names.size())
+            names.push_back(features.names[size_t(kept[k])]);
+    }
+    x = std::move(reduced);
+    features.names = std::move(names);
+}
+
+void FeatureExtractor::reduceDimension(FeatureMatrix& features, double energy, int maxDimension)
+{
+    Eigen::MatrixXd& x = features.values;
+    if (x.rows() < 2 || x.cols() <= 1 || !(energy > 0.0))
+        return;
+    const Eigen::RowVectorXd mean = x.colwise().mean();
+    const Eigen::MatrixXd centred = x.rowwise() - mean;
+    // Covariance is d x d (d <= a few hundred), cheaper than an SVD of the n x d data.
+    const Eigen::MatrixXd covariance = (centred.transpose() * centred) / double(x.rows() - 1);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(covariance);
+    const Eigen::VectorXd values = eig.eigenvalues().reverse().cwiseMax(0.0);
+    const double total = values.sum();
+    if (!(total > 0.0))
+        return;
+    int keep = 0;
+    double acc = 0.0;
+    while (keep < int(values.size()) && keep < maxDimension && acc < energy * total)
+        acc += values[keep++];
+    keep = std::max(keep, 1);
+    const Eigen::MatrixXd axes = eig.eigenvectors().rowwise().reverse().leftCols(keep);
+    x = centred * axes;
+    features.names.clear();
+    for (int k = 0; k < keep; ++k)
+        features.names.push_back("pc" + std::to_string(k + 1));
+}
+
+FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const FeatureOptions& options,
+                                        const ProgressCallback& progress)
+{
+    const Motion& motion = clip.motion;
+    if (motion.frameCount() == 0 || clip.skeleton.bones.empty())
+        throw std::invalid_argument("cannot compute features of an empty clip");
+    if (motion.channelCount != clip.skeleton.channelCount())
+        throw std::invalid_argument("motion has " + std::to_string(motion.channelCount)
+                                    + " channels per frame but the skeleton defines " + std::to_string(clip.skeleton.channelCount()));
+    if (!(options.workingFps > 0.0))
+        throw std::invalid_argument("working frame rate must be positive, got " + std::to_string(options.workingFps));
+
+    const std::vector<int> rows = sampleRows(motion.frameCount(), motion.fps, options.workingFps);
+    // The effective rate: a working rate above the source rate is clamped to it.
+    const double fps = motion.fps / std::max(1.0, motion.fps / options.workingFps);
+    FeatureMatrix features;
+    switch (set) {
+    case FeatureSet::RootDistances:
+        features = rootDistances(clip, rows, progress);
+        if (options.standardise)
+            standardiseColumns(features);
+        break;
+    case FeatureSet::JointAngles:
+        features = jointAngles(clip, rows, fps, progress);
+        break;
+    case FeatureSet::Windowed:
+        features = windowed(jointAngles(clip, rows, fps, progress), fps, options.windowSeconds);
+        break;
+    case FeatureSet::Quaternions:
+        features = quaternionFeatures(clip, options.workingFps);
+        if (options.standardise)
+            standardiseColumns(features);
+        break;
+    }
+    checkCancelled(progress, 0.9);
+    if (options.reducedEnergy > 0.0)
+        reduceDimension(features, options.reducedEnergy, options.maxReducedDimension);
+    features.fps = fps;
+    features.sourceRows = rows;
+    reportProgress(progress, 1.0);
+    return features;
+}
+
+} // namespace motioncuts
