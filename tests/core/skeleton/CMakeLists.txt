@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: MIT
+motioncuts_add_test(forward_kinematics_test
+  SOURCES forward_kinematics_test.cpp
+  LIBS motioncuts::core_skeleton motioncuts::core_io Eigen3::Eigen)
