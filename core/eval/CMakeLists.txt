@@ -1,4 +1,4 @@
 # SPDX-License-Identifier: MIT
 motioncuts_core_library(eval
-  SOURCES
+  SOURCES cut_evaluation.cpp frame_accuracy.cpp optimal_assignment.cpp
   DEPENDS motioncuts::core_io motioncuts::core_segment)

@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/io/ground_truth.h"
+
+#include <vector>
+
+namespace motioncuts {
+
+/// Fraction in [0, 1] of ground-truth frames whose reported label is right after the optimal
+/// one-to-one matching of reported labels to ground-truth classes (each distinct label string
+/// is one class; Hungarian on the frame-overlap matrix). The reported segmentation is
+/// `reportedCuts` (source frame numbers, first frame of each new segment, strictly increasing)
+/// with `reportedLabels` per segment (cuts.size() + 1 values >= 0); segment 0 covers every
+/// frame before the first cut. Only frames inside truth.segments count; NaN if there are none.
+/// Throws std::invalid_argument on unsorted cuts, a label count mismatch or negative labels.
+double frameAccuracy(const std::vector<int>& reportedCuts, const std::vector<int>& reportedLabels,
+                     const GroundTruth& truth);
+
+} // namespace motioncuts

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: MIT
+#include "core/graph/frame_similarity.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace motioncuts {
+
+namespace {
+
+void checkProgress(const ProgressCallback& progress, double fraction)
+{
+    if (!reportProgress(progress, fraction))
+        throw OperationCancelled{};
+}
+
+// Fills the upper band of `band` with squared distances ||f_i - f_j||^2 using
+// ||a-b||^2 = |a|^2 + |b|^2 - 2 a.b, one GEMM per block of rows (in double).
+void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, const ProgressCallback& progress)
+{
+    const int n = band.size();
+    const int m = band.bandwidth();
+    if (m == 0)
+        return;
+    const Eigen::VectorXd norms = x.rowwise().squaredNorm();
+    // Block height trades GEMM efficiency (wasted columns: B of B + m) against size.
+    const int blockRows = std::clamp(m, 32, 256);
+    Eigen::MatrixXd gram;
+    for (int r0 = 0; r0 < n; r0 += blockRows) {
+        const int rows = std::min(blockRows, n - r0);
+        const int cols = std::min(n, r0 + rows + m) - r0;
+        gram.noalias() = x.middleRows(r0, rows) * x.middleRows(r0, cols).transpose();
+        for (int r = 0; r < rows; ++r) {
+            const int i = r0 + r;
+            float* row = band.upperRow(i);
+            const int last = std::min(m, n - 1 - i);
+            for (int o = 1; o <= last; ++o) {
+                const double d2 = norms[i] + norms[i + o] - 2.0 * gram(r, r + o);
+                row[o] = float(std::max(d2, 0.0)); // rounding can make d2 slightly negative
+            }
+        }
+        checkProgress(progress, 0.8 * double(r0 + rows) / double(n));
+    }
+}
+
+// Median of the stored squared distances (off-diagonal band entries), from at most
+// ~200,000 evenly spread samples.
+double medianSquaredDistance(const BandedMatrix& band)
+{
+    const int n = band.size();
+    const int m = band.bandwidth();
+    const std::size_t total = std::size_t(n) * std::size_t(m); // upper bound, includes padding
+    const std::size_t step = std::max<std::size_t>(1, total / 200000);
+    std::vector<float> samples;
+    samples.reserve(total / step + 1);
+    std::size_t counter = 0;
+    for (int i = 0; i < n; ++i) {
+        const float* row = band.upperRow(i);
+        const int last = std::min(m, n - 1 - i);
+        for (int o = 1; o <= last; ++o, ++counter)
+            if (counter % step == 0)
+                samples.push_back(row[o]);
+    }
+    if (samples.empty())
+        return 0.0;
+    const auto mid = samples.begin() + std::ptrdiff_t(samples.size() / 2);
+    std::nth_element(samples.begin(), mid, samples.end());
+    double median = *mid;
+    if (median <= 0.0) {
+        // More than half the pairs identical: fall back to the mean positive distance.
+        double sum = 0.0;
+        int count = 0;
+        for (float s : samples)
+            if (s > 0.0f) { sum += s; ++count; }
+        median = count ? sum / count : 0.0;
+    }
+    return median;
+}
+
+} // namespace
+
+std::vector<float> FrameSimilarity::neighbourSimilarity() const
+{
+    const int n = w.size();
+    std::vector<float> out(std::size_t(std::max(n - 1, 0)), 0.0f);
+    if (w.bandwidth() < 1)
+        return out;
+    for (int i = 0; i + 1 < n; ++i)
+        out[std::size_t(i)] = w.upperRow(i)[1];
+    return out;
+}
+
+FrameSimilarity FrameSimilarity::compute(const Eigen::MatrixXd& features, int maxOffset,
+                                         const FrameSimilarityParams& params, const ProgressCallback& progress)
+{
+    if (maxOffset < 0)
+        throw std::invalid_argument("FrameSimilarity: maxOffset must be >= 0, got " + std::to_string(maxOffset));
+    if (params.bandwidth && !(*params.bandwidth > 0.0 && std::isfinite(*params.bandwidth)))
+        throw std::invalid_argument("FrameSimilarity: bandwidth must be finite and > 0");
+    if (!(params.bandwidthScale > 0.0 && std::isfinite(params.bandwidthScale)))
+        throw std::invalid_argument("FrameSimilarity: bandwidthScale must be finite and > 0");
+    if (params.localNeighbour < 1)
+        throw std::invalid_argument("FrameSimilarity: localNeighbour must be >= 1");
+    if (!features.allFinite())
+        throw std::invalid_argument("FrameSimilarity: features contain NaN or infinity");
+
+    const int n = int(features.rows());
+    FrameSimilarity result;
+    result.w = BandedMatrix(n, maxOffset);
+    BandedMatrix& band = result.w;
+    const int m = band.bandwidth();
+    checkProgress(progress, 0.0);
+    squaredDistances(features, band, progress);
+
+    double h = 1.0;
+    if (params.bandwidth) {
+        h = *params.bandwidth;
+    } else {
+        const double median = medianSquaredDistance(band);
+        // All frames identical: any h gives w = 1; keep 1 to stay finite.
+        h = median > 0.0 ? std::sqrt(median) * params.bandwidthScale : 1.0;
+    }
+    result.bandwidth = h;
+
+    if (params.kernel == FrameSimilarityParams::Kernel::Local) {
+        result.localScales.assign(std::size_t(n), h);
+        std::vector<float> neighbours;
+        for (int i = 0; i < n; ++i) {
+            neighbours.clear();
+            for (int o = 1; o <= std::min(m, i); ++o)
+                neighbours.push_back(band.upperRow(i - o)[o]);
+            const float* row = band.upperRow(i);
+            for (int o = 1; o <= std::min(m, n - 1 - i); ++o)
+                neighbours.push_back(row[o]);
+            if (neighbours.empty())
+                continue;
+            const std::size_t kth = std::min<std::size_t>(std::size_t(params.localNeighbour), neighbours.size()) - 1;
+            std::nth_element(neighbours.begin(), neighbours.begin() + std::ptrdiff_t(kth), neighbours.end());
+            const double hi = std::sqrt(double(neighbours[kth])) * params.bandwidthScale;
+            if (hi > 0.0)
+                result.localScales[std::size_t(i)] = hi; // a zero scale keeps the global h
+        }
+        std::vector<double> sorted = result.localScales;
+        if (!sorted.empty()) {
+            std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+            result.bandwidth = sorted[sorted.size() / 2];
+        }
+    }
+
+    const bool local = params.kernel == FrameSimilarityParams::Kernel::Local;
+    const double globalFactor = -1.0 / (2.0 * h * h);
+    for (int i = 0; i < n; ++i) {
+        float* row = band.upperRow(i);
+        row[0] = 1.0f;
+        const int last = std::min(m, n - 1 - i);
+        if (local) {
+            const double hi = result.localScales[std::size_t(i)];
+            for (int o = 1; o <= last; ++o)
+                row[o] = float(std::exp(-double(row[o]) / (2.0 * hi * result.localScales[std::size_t(i + o)])));
+        } else {
+            for (int o = 1; o <= last; ++o)
+                row[o] = float(std::exp(double(row[o]) * globalFactor));
+        }
+        if ((i & 1023) == 1023)
+            checkProgress(progress, 0.8 + 0.2 * double(i) / double(n));
+    }
+    checkProgress(progress, 1.0);
+    return result;
+}
+
+} // namespace motioncuts

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/graph/banded_matrix.h"
+#include "core/progress.h"
+#include "core/segment/segmentation.h"
+
+#include <vector>
+
+namespace motioncuts {
+
+struct ExactNcutParams {
+    int minSegmentFrames = 1; ///< shortest segment allowed, working frames (>= 1)
+    /// Longest segment allowed, working frames; 0 = unlimited. A positive value restricts the
+    /// search to segmentations whose segments are all at most this long: the result is the
+    /// exact optimum of that restricted problem, NOT necessarily of the unrestricted one. It
+    /// makes the DP O(K * N * maxSegmentFrames) instead of O(K * N^2) in the worst case.
+    int maxSegmentFrames = 0;
+};
+
+/// Optimal contiguous segmentations for every number of segments up to K.
+struct ExactNcutSolution {
+    Segmentation segmentation;              ///< the K-segment optimum (labels 0..K-1, one per segment)
+    std::vector<double> optimalNcutPerK;    ///< [k'-1] = optimal Ncut with k' segments, k' = 1..K (+inf if infeasible)
+    std::vector<std::vector<int>> cutsPerK; ///< [k'-1] = cuts of that optimum (empty if infeasible)
+};
+
+/// Globally optimal K-way normalized cut among partitions into contiguous runs of frames:
+/// minimises sum_k cut(A_k, V\A_k) / assoc(A_k, V) exactly by dynamic programming over cut
+/// positions.
+///
+/// For a run A = [s, e): assoc(A, V) = D[e] - D[s] (prefix sums of degrees), and
+///   cut(A, V\A) = cross(s) + cross(e) - 2 J(s, e),
+/// where cross(c) is the weight of edges (i < c <= j) and J(s, e) that of edges (i < s, j >= e),
+/// which vanishes once e - s >= bandwidth. Long runs therefore cost O(1) from 1-D tables;
+/// short runs (e - s < bandwidth) use the within-run weight, kept for the current end e in a
+/// sliding window updated in O(bandwidth) per e. The DP loops over e outermost and all K layers
+/// inside, so that window is shared by the layers. Long runs are scanned in blocks of 64 start
+/// positions with a valid lower bound (min F over the block + (min cross + cross(e)) / max vol),
+/// skipping blocks that cannot beat the best candidate: pruning never changes the optimum.
+/// Memory O(K * N); time O(K * N * bandwidth) plus the unpruned part of O(K * N^2).
+class ExactNcut {
+public:
+    /// K-segment optimum on W (N working frames). cuts in W's frame indices; ncutValue is the
+    /// optimal Ncut (0 for K = 1). Status Cancelled (empty result) if `progress` returned false.
+    /// Throws std::invalid_argument when K < 1, K * minSegmentFrames > N, minSegmentFrames < 1,
+    /// maxSegmentFrames < 0, 0 < maxSegmentFrames < minSegmentFrames, or K * maxSegmentFrames < N.
+    static Segmentation segment(const BandedMatrix& W, int k, const ExactNcutParams& params = {},
+                                const ProgressCallback& progress = {});
+
+    /// As segment(), plus the optimum for every k' <= K (for automatic K selection).
+    static ExactNcutSolution solve(const BandedMatrix& W, int k, const ExactNcutParams& params = {},
+                                   const ProgressCallback& progress = {});
+};
+
+} // namespace motioncuts
