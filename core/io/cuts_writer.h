@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/io/cut_segment.h"
+#include "core/io/write_options.h"
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace motioncuts {
+
+/// Writers for segmentations; all go through AtomicFileWriter (see WriteOptions).
+/// Segments are in source frame numbers, 1-based and inclusive (CutSegment).
+
+/// CSV with the header `start_frame,end_frame,label` and one row per segment: the plain
+/// ground-truth format. Labels holding a comma, quote or line break are quoted (RFC 4180).
+void writeCutsCsv(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
+                  const WriteOptions& options = {});
+
+/// (key, value) pairs for writeCutsJson: `value` must already be valid JSON text
+/// (e.g. `"0.5"`, `"\"spectral\""`, `"[1,2]"`); keys are escaped by the writer.
+using JsonMetadata = std::vector<std::pair<std::string, std::string>>;
+
+/// A JSON object holding the metadata entries in order, then
+/// `"segments": [{"start_frame": .., "end_frame": .., "label": ".."}, ...]`.
+void writeCutsJson(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
+                   const JsonMetadata& metadata, const WriteOptions& options = {});
+
+/// Audacity label track: `start<TAB>end<TAB>label` in seconds. Frame f (1-based, at `fps`
+/// frames per second) spans [(f - originFrame) / fps, (f - originFrame + 1) / fps).
+void writeAudacityLabels(const std::filesystem::path& path, const std::vector<CutSegment>& segments, double fps,
+                         const WriteOptions& options = {}, int originFrame = 1);
+
+/// JSON string literal (with quotes) for `text`; exposed for callers building metadata.
+std::string jsonQuoted(const std::string& text);
+
+} // namespace motioncuts
