@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+motioncuts_add_test(frame_similarity_test SOURCES frame_similarity_test.cpp LIBS motioncuts::core_graph)
+motioncuts_add_test(motion_similarity_graph_test SOURCES motion_similarity_graph_test.cpp LIBS motioncuts::core_graph)
