@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace motioncuts {
+
+/// Line-by-line, token-by-token view of a text file held in memory; shared by the ASF, AMC
+/// and ground-truth readers. It never allocates per line: lines and tokens are views into
+/// the caller's text, which must outlive the scanner.
+///
+/// Handles a UTF-8 BOM, LF and CRLF, tabs, and `#` comments (a token starting with '#'
+/// ends the line). Rejects NUL bytes (binary files) and lines longer than kMaxLineBytes.
+/// All errors are ParseError naming the path, the line and, where known, the column.
+class TextScanner {
+public:
+    static constexpr size_t kMaxLineBytes = size_t(1) << 20; // 1 MiB
+
+    /// `separators` are the characters besides space, tab, CR, VT and FF that split tokens
+    /// (the ASF uses "()," for `limits (-10 170)`; CSV uses ",").
+    TextScanner(std::string_view text, const std::string& path, std::string_view separators = {});
+
+    /// Moves to the next line. False at the end of the text.
+    bool nextLine();
+    /// Like nextLine() but skips lines that hold no token (blank or comment-only).
+    bool nextContentLine();
+    /// Steps back so the next nextLine() returns the current line again (one level only).
+    void pushBack();
+
+    std::string_view line() const { return m_line; } ///< the current line without CR/LF
+    int lineNumber() const { return m_lineNumber; }  ///< 1-based
+    bool atEnd() const { return m_next >= m_text.size(); }
+
+    /// Next token of the current line; empty at the end of the line or at a comment.
+    std::string_view nextToken();
+    /// True when no token is left on the current line.
+    bool lineDone();
+    /// Rest of the current line after the tokens taken so far, trimmed.
+    std::string_view restOfLine();
+
+    /// 1-based column of `token`, which must be a view into the current line.
+    int columnOf(std::string_view token) const;
+
+    const std::string& path() const { return m_path; }
+
+    /// Throws ParseError at the current line (and at `token`'s column when it is a view into
+    /// the current line).
+    [[noreturn]] void fail(const std::string& message, std::string_view token = {}) const;
+
+    /// `token` as a finite double with |v| <= maxMagnitude; otherwise fails naming `what`.
+    double toDouble(std::string_view token, std::string_view what, double maxMagnitude = 1e6) const;
+    /// `token` as an int; otherwise fails naming `what`.
+    int toInt(std::string_view token, std::string_view what) const;
+    /// Next token as a double / int; fails when the line ends first.
+    double nextDouble(std::string_view what, double maxMagnitude = 1e6);
+    int nextInt(std::string_view what);
+
+    /// Truncates `token` for quoting in a message (long garbage must not flood the error).
+    static std::string quote(std::string_view token);
+
+private:
+    bool isSeparator(char c) const;
+
+    std::string_view m_text;
+    std::string m_path;
+    std::string_view m_separators;
+    size_t m_next = 0;      // offset of the line after the current one
+    size_t m_lineStart = 0; // offset of the current line
+    std::string_view m_line;
+    size_t m_cursor = 0; // offset of the next token within m_line
+    int m_lineNumber = 0;
+};
+
+/// ASCII case-insensitive equality (keywords and bone names).
+bool equalsIgnoringCase(std::string_view a, std::string_view b);
+
+} // namespace motioncuts

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#include "core/io/text_file.h"
+
+#include "core/io/parse_error.h"
+#include "tests/core/io/io_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using motioncuts::ParseError;
+using motioncuts::TextFile;
+using motioncuts::test::TempDir;
+
+namespace {
+
+std::string errorOf(const std::string& path)
+{
+    try {
+        TextFile::read(path);
+    } catch (const ParseError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(TextFile, ReadsTheWholeFileByteForByte)
+{
+    TempDir dir;
+    const std::string content("line 1\r\nline 2\n\xEF\xBB\xBFtail", 24);
+    EXPECT_EQ(TextFile::read(dir.write("a.txt", content)), content);
+}
+
+TEST(TextFile, EmptyFileGivesEmptyText)
+{
+    TempDir dir;
+    EXPECT_EQ(TextFile::read(dir.write("empty.txt", "")), "");
+}
+
+TEST(TextFile, MissingFileNamesPath)
+{
+    TempDir dir;
+    const std::string path = (dir.path() / "nope.amc").string();
+    const std::string message = errorOf(path);
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find("no such file"), std::string::npos) << message;
+}
+
+TEST(TextFile, DirectoryIsRefused)
+{
+    TempDir dir;
+    const std::string message = errorOf(dir.path().string());
+    EXPECT_NE(message.find("is a directory, not a file"), std::string::npos) << message;
+}
+
+TEST(TextFile, FileLargerThanTwoGibIsRefusedWithoutReading)
+{
+    TempDir dir;
+    const std::filesystem::path big = dir.path() / "big.amc";
+    dir.write("big.amc", "1\n");
+    std::error_code ec;
+    // Sparse: takes no disk space on the usual file systems.
+    std::filesystem::resize_file(big, TextFile::kMaxBytes + 1, ec);
+    if (ec)
+        GTEST_SKIP() << "cannot make a sparse 2 GiB file here: " << ec.message();
+    const std::string message = errorOf(big.string());
+    EXPECT_NE(message.find("larger than the 2 GiB limit"), std::string::npos) << message;
+}
+
+} // namespace
