@@ -1,11 +1,158 @@
 // SPDX-License-Identifier: MIT
+// `batch`: segments every AMC under a folder on all cores. One result file per clip plus a
+// summary CSV; clips whose result exists are skipped (resumable); a bad clip is reported
+// and skipped. --shard I/N takes every N-th clip, so the same command runs as a cluster
+// array job (one shard per task) writing into one output folder.
+#include "arguments.h"
+#include "clip_options.h"
 #include "command.h"
+
+#include "core/engine/result_export.h"
+#include "core/engine/segmentation_engine.h"
+#include "core/io/atomic_file_writer.h"
+#include "core/io/cuts_writer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
 
 namespace motioncuts::cli {
 
-int runBatch(const std::vector<std::string>&, std::ostream&)
+namespace {
+
+struct ClipOutcome {
+    std::string clip;
+    std::string status; ///< ok, skipped, error
+    std::string detail; ///< error message or result file
+    int frames = 0;
+    int segments = 0;
+    double seconds = 0.0;
+};
+
+std::string csvField(std::string text)
 {
-    throw UsageError{"'batch' is not implemented yet"};
+    if (text.find_first_of(",\"\n") == std::string::npos)
+        return text;
+    std::string quoted = "\"";
+    for (char c : text)
+        quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+}
+
+std::pair<int, int> parseShard(const std::string& text)
+{
+    int index = 0, count = 0;
+    char slash = 0;
+    std::istringstream in(text);
+    if (!(in >> index >> slash >> count) || slash != '/' || count < 1 || index < 0 || index >= count || !in.eof())
+        throw UsageError{"--shard expects I/N with 0 <= I < N, got '" + text + "'"};
+    return {index, count};
+}
+
+} // namespace
+
+int runBatch(const std::vector<std::string>& args, std::ostream& out)
+{
+    const Arguments a(args, {"out", "jobs", "shard", "sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "min-segment", "asf"},
+                      {"auto", "auto-sigma", "auto-k"});
+    if (a.positionals().size() != 1)
+        throw UsageError{"batch takes exactly one input folder"};
+    const fs::path input = a.positionals()[0];
+    const fs::path output = a.required("out");
+    if (!fs::is_directory(input))
+        throw std::runtime_error(input.string() + ": not a folder");
+    const SegmentationParams params = segmentationParamsFrom(a);
+    const auto [shardIndex, shardCount] = parseShard(a.value("shard").value_or("0/1"));
+    const int jobs = std::max(1, a.integer("jobs", int(std::max(1u, std::thread::hardware_concurrency()))));
+
+    std::vector<fs::path> clips;
+    for (const auto& entry : fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied)) {
+        std::string ext = entry.path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (entry.is_regular_file() && ext == ".amc")
+            clips.push_back(entry.path());
+    }
+    std::sort(clips.begin(), clips.end());
+    std::vector<fs::path> mine;
+    for (size_t i = 0; i < clips.size(); ++i)
+        if (int(i % size_t(shardCount)) == shardIndex)
+            mine.push_back(clips[i]);
+    fs::create_directories(output);
+
+    std::vector<ClipOutcome> outcomes(mine.size());
+    std::atomic<size_t> next{0}, done{0};
+    std::mutex printMutex;
+    const auto started = std::chrono::steady_clock::now();
+    auto worker = [&] {
+        for (size_t i = next++; i < mine.size(); i = next++) {
+            const fs::path relative = fs::relative(mine[i], input);
+            fs::path result = output / relative;
+            result.replace_extension(".json");
+            ClipOutcome& o = outcomes[i];
+            o.clip = relative.generic_string();
+            o.detail = result.string();
+            const auto t0 = std::chrono::steady_clock::now();
+            try {
+                if (fs::exists(result)) {
+                    o.status = "skipped";
+                } else {
+                    const auto clip = std::make_shared<const Clip>(loadClipFrom(a, mine[i].string()));
+                    SegmentationEngine engine(clip);
+                    const SegmentationResult r = engine.run(params);
+                    const Motion& m = clip->motion;
+                    fs::create_directories(result.parent_path());
+                    writeCutsJson(result, toCutSegments(r, m.firstFrame, m.frameNumber(m.frameCount() - 1)),
+                                  describeResult(r, mine[i].string(), m.fps));
+                    o.status = "ok";
+                    o.frames = m.frameCount();
+                    o.segments = r.segmentCount();
+                }
+            } catch (const std::exception& e) {
+                o.status = "error";
+                o.detail = e.what();
+            }
+            o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const size_t finished = ++done;
+            std::lock_guard lock(printMutex);
+            std::cerr << "[" << finished << "/" << mine.size() << "] " << o.status << ' ' << o.clip;
+            if (o.status == "error")
+                std::cerr << ": " << o.detail;
+            std::cerr << '\n';
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < std::min<int>(jobs, int(std::max<size_t>(1, mine.size()))); ++t)
+        pool.emplace_back(worker);
+    for (auto& t : pool)
+        t.join();
+
+    // One summary per shard so that array tasks never write the same file.
+    std::string summary = "clip,status,frames,segments,seconds,detail\n";
+    int ok = 0, skipped = 0, failed = 0;
+    for (const ClipOutcome& o : outcomes) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.3f", o.seconds);
+        summary += csvField(o.clip) + ',' + o.status + ',' + std::to_string(o.frames) + ',' + std::to_string(o.segments) + ','
+                   + seconds + ',' + csvField(o.detail) + '\n';
+        ok += o.status == "ok";
+        skipped += o.status == "skipped";
+        failed += o.status == "error";
+    }
+    const std::string summaryName = shardCount == 1 ? "summary.csv"
+                                                    : "summary-" + std::to_string(shardIndex) + "-of-" + std::to_string(shardCount) + ".csv";
+    AtomicFileWriter::writeFile(output / summaryName, summary, /*overwrite=*/true);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    out << ok << " segmented, " << skipped << " already done, " << failed << " failed, in " << wall << " s with " << jobs
+        << " jobs; summary " << (output / summaryName).string() << '\n';
+    return failed ? ExitBadInput : ExitOk;
 }
 
 } // namespace motioncuts::cli

@@ -1,11 +1,185 @@
 // SPDX-License-Identifier: MIT
+// `bench`: per-stage and end-to-end timings (medians of repeated runs) of the pipeline on a
+// clip, or on a long clip spliced from several clips of one subject (--splice).
+#include "arguments.h"
+#include "clip_options.h"
 #include "command.h"
+
+#include "core/engine/segmentation_engine.h"
+#include "core/features/feature_extractor.h"
+#include "core/graph/frame_similarity.h"
+#include "core/graph/motion_similarity_graph.h"
+#include "core/io/amc_reader.h"
+#include "core/io/asf_reader.h"
+#include "core/io/clip_loader.h"
+#include "core/segment/exact_ncut.h"
+#include "core/segment/gmm_segmenter.h"
+#include "core/segment/pca_segmenter.h"
+#include "core/segment/ppca_segmenter.h"
+#include "core/segment/spectral_ncut.h"
+#include "core/skeleton/forward_kinematics.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <ostream>
+
+namespace fs = std::filesystem;
 
 namespace motioncuts::cli {
 
-int runBench(const std::vector<std::string>&, std::ostream&)
+namespace {
+
+double medianMs(int repeats, const std::function<void()>& work)
 {
-    throw UsageError{"'bench' is not implemented yet"};
+    std::vector<double> times;
+    for (int r = 0; r < repeats; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        work();
+        times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
+}
+
+long peakRssKb()
+{
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0)
+            return std::stol(line.substr(6));
+    return -1;
+}
+
+/// Concatenates clips of one skeleton (sorted by name, cycling) until `frames` rows.
+Clip splice(const std::vector<fs::path>& amcs, int frames, double fps)
+{
+    Clip first = loadClip(amcs.front().string(), "", AmcReadOptions{fps});
+    Clip out = first;
+    out.motion.values.clear();
+    out.amcPath = "splice of " + std::to_string(amcs.size()) + " clips";
+    std::vector<Motion> motions{first.motion};
+    for (size_t i = 1; i < amcs.size(); ++i)
+        motions.push_back(AmcReader::readFile(amcs[i].string(), first.skeleton, AmcReadOptions{fps}));
+    const size_t want = size_t(frames) * size_t(out.motion.channelCount);
+    for (size_t i = 0; out.motion.values.size() < want; i = (i + 1) % motions.size()) {
+        const auto& v = motions[i].values;
+        out.motion.values.insert(out.motion.values.end(), v.begin(), v.begin() + std::min(v.size(), want - out.motion.values.size()));
+    }
+    out.motion.firstFrame = 1;
+    return out;
+}
+
+} // namespace
+
+int runBench(const std::vector<std::string>& args, std::ostream& out)
+{
+    const Arguments a(args, {"asf", "fps", "working-fps", "sigma", "sigma-seconds", "k", "repeats", "splice", "frames", "features"},
+                      {"baselines"});
+    SegmentationParams params;
+    params.workingFps = a.number("working-fps", 30.0);
+    params.sigmaFrames = a.has("sigma-seconds") ? a.number("sigma-seconds", 5.0) * params.workingFps : a.number("sigma", 150.0);
+    params.k = a.integer("k", 7);
+    if (const auto name = a.value("features")) {
+        const auto set = featureSetFromName(*name);
+        if (!set)
+            throw UsageError{"unknown --features '" + *name + "'"};
+        params.featureSet = *set;
+    }
+    const int repeats = std::max(1, a.integer("repeats", 5));
+    const double fps = a.number("fps", 120.0);
+
+    Clip clip;
+    double readMs = 0.0;
+    double megabytes = 0.0;
+    if (const auto dir = a.value("splice")) {
+        std::vector<fs::path> amcs;
+        for (const auto& e : fs::directory_iterator(*dir))
+            if (e.path().extension() == ".amc")
+                amcs.push_back(e.path());
+        std::sort(amcs.begin(), amcs.end());
+        if (amcs.empty())
+            throw std::runtime_error(*dir + ": no .amc files to splice");
+        clip = splice(amcs, a.integer("frames", 60000), fps);
+    } else {
+        if (a.positionals().size() != 1)
+            throw UsageError{"bench takes one CLIP.amc, or --splice DIR --frames N"};
+        const std::string amc = a.positionals()[0];
+        const std::string asf = a.value("asf").value_or(findAsfFor(amc));
+        clip.skeleton = AsfReader::readFile(asf);
+        clip.asfPath = asf;
+        clip.amcPath = amc;
+        megabytes = double(fs::file_size(amc)) / 1e6;
+        readMs = medianMs(repeats, [&] { clip.motion = AmcReader::readFile(amc, clip.skeleton, AmcReadOptions{fps}); });
+    }
+    const auto shared = std::make_shared<const Clip>(clip);
+
+    char line[256];
+    auto row = [&](const char* stage, double ms, const std::string& note = "") {
+        std::snprintf(line, sizeof line, "  %-28s %10.3f ms  %s\n", stage, ms, note.c_str());
+        out << line;
+    };
+    out << "clip: " << clip.amcPath << ", " << clip.motion.frameCount() << " frames at " << fps << " fps; working "
+        << params.workingFps << " fps, sigma " << params.sigmaFrames << " frames (" << params.sigmaSeconds() << " s), K "
+        << params.k << ", features " << featureSetName(params.featureSet) << "; medians of " << repeats << " runs\n";
+    if (readMs > 0.0)
+        row("read AMC", readMs, std::to_string(int(megabytes / (readMs / 1000.0))) + " MB/s");
+
+    const ForwardKinematics fk(clip.skeleton);
+    row("forward kinematics (all)", medianMs(repeats, [&] { (void)fk.computeAll(clip.motion); }));
+    FeatureOptions featureOptions;
+    featureOptions.workingFps = params.workingFps;
+    if (params.featureSet == FeatureSet::Windowed || params.featureSet == FeatureSet::JointAngles) {
+        featureOptions.reducedEnergy = 0.99;
+        featureOptions.maxReducedDimension = 48;
+    }
+    FeatureMatrix features;
+    row("features", medianMs(repeats, [&] { features = FeatureExtractor::extract(clip, params.featureSet, featureOptions); }),
+        std::to_string(features.frameCount()) + " x " + std::to_string(features.dimension()));
+    const int n = features.frameCount();
+    const int band = MotionSimilarityGraph::bandFor(params.sigmaFrames, 1e-4, n);
+    FrameSimilarity similarity;
+    row("frame similarity w", medianMs(repeats, [&] { similarity = FrameSimilarity::compute(features.values, band); }),
+        "band " + std::to_string(band) + ", N*band " + std::to_string(double(n) * band / 1e6) + " M");
+    BandedMatrix W;
+    row("MSG W (reusing w)", medianMs(repeats, [&] { W = MotionSimilarityGraph::build(similarity, params.sigmaFrames); }),
+        std::to_string(W.memoryBytes() / 1000000) + " MB");
+    SpectralNcutParams spectral;
+    spectral.minSegmentFrames = int(std::lround(params.minSegmentSeconds * features.fps));
+    row("spectral ncut", medianMs(repeats, [&] { (void)SpectralNcut::segment(W, params.k, spectral); }));
+    ExactNcutParams exact;
+    exact.minSegmentFrames = spectral.minSegmentFrames;
+    row("exact ncut (DP)", medianMs(repeats, [&] { (void)ExactNcut::segment(W, params.k, exact); }));
+    if (a.has("baselines")) {
+        row("pca baseline", medianMs(repeats, [&] { (void)PcaSegmenter::segment(features.values, features.fps); }));
+        row("ppca baseline", medianMs(repeats, [&] { (void)PpcaSegmenter::segment(features.values, features.fps); }));
+        row("gmm baseline", medianMs(repeats, [&] { (void)GmmSegmenter::segment(features.values, features.fps, params.k); }));
+    }
+
+    row("end to end (fresh engine)", medianMs(repeats, [&] {
+            SegmentationEngine engine(shared);
+            (void)engine.run(params);
+        }));
+    SegmentationEngine engine(shared);
+    (void)engine.run(params);
+    int flip = 0;
+    row("sigma change (cached w)", medianMs(repeats, [&] {
+            SegmentationParams p = params;
+            p.sigmaFrames *= 1.0 - 0.01 * ++flip; // a new sigma every run: no cached W
+            (void)engine.run(p);
+        }));
+    row("K change (cached W)", medianMs(repeats, [&] {
+            SegmentationParams p = params;
+            p.k = params.k + 1 + (++flip % 3);
+            (void)engine.run(p);
+        }));
+    out << "  peak resident memory: " << peakRssKb() / 1024 << " MB\n";
+    return ExitOk;
 }
 
 } // namespace motioncuts::cli

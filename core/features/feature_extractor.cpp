@@ -87,7 +87,7 @@ PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const Pr
     poses.joints = int(clip.skeleton.bones.size());
     poses.positions.resize(rows.size() * size_t(poses.joints));
     poses.rootRotations.resize(rows.size());
-    std::vector<glm::dmat3> rotations(size_t(poses.joints));
+    std::vector<glm::dmat3> rotations(static_cast<size_t>(poses.joints));
     for (size_t i = 0; i < rows.size(); ++i) {
         if (i % 256 == 0)
             checkCancelled(progress, 0.5 * double(i) / double(rows.size()));
@@ -154,7 +154,7 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
     Block attitude;
     attitude.values.resize(n, 7);
     attitude.names = {"root up.x", "root up.y", "root up.z", "root fwd.x", "root fwd.y", "root fwd.z", "root height"};
-    std::vector<glm::dmat3> inverseHeading(size_t(n));
+    std::vector<glm::dmat3> inverseHeading(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         inverseHeading[size_t(i)] = headingInverse(poses.rootRotations[size_t(i)]);
         const glm::dmat3 local = inverseHeading[size_t(i)] * poses.rootRotations[size_t(i)];
