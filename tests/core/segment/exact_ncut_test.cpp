@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+#include "core/segment/exact_ncut.h"
+
+#include "core/segment/ncut_value.h"
+#include "random_graphs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace motioncuts {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double bruteForceOptimum(const BandedMatrix& w, int k, int minLen, int maxLen = 0)
+{
+    double best = kInf;
+    test::forEachContiguousPartition(w.size(), k, minLen, maxLen, [&](const std::vector<int>& cuts) {
+        best = std::min(best, test::denseNcut(w, test::labelsOfCuts(w.size(), cuts)));
+    });
+    return best;
+}
+
+TEST(ExactNcut, MatchesBruteForceOnSmallRandomGraphs)
+{
+    int cases = 0;
+    for (unsigned seed = 1; seed <= 40; ++seed) {
+        std::mt19937 rng(seed);
+        const int n = 2 + int(rng() % 13); // 2..14
+        const int band = 1 + int(rng() % unsigned(n));
+        const BandedMatrix w = test::randomBandedGraph(n, band, seed, 0.1 * double(seed % 4));
+        for (int minLen = 1; minLen <= 3; ++minLen) {
+            const int maxK = std::min(5, n / minLen);
+            if (maxK < 1)
+                continue;
+            ExactNcutParams params;
+            params.minSegmentFrames = minLen;
+            const ExactNcutSolution solution = ExactNcut::solve(w, maxK, params);
+            ASSERT_EQ(solution.optimalNcutPerK.size(), std::size_t(maxK));
+            for (int k = 1; k <= maxK; ++k) {
+                const double expected = bruteForceOptimum(w, k, minLen);
+                EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], expected, 1e-9)
+                    << "seed " << seed << " n " << n << " band " << band << " k " << k << " min " << minLen;
+                const std::vector<int>& cuts = solution.cutsPerK[std::size_t(k - 1)];
+                ASSERT_EQ(cuts.size(), std::size_t(k - 1));
+                EXPECT_NEAR(contiguousNcutValue(w, cuts), expected, 1e-9);
+                const Segmentation s = ExactNcut::segment(w, k, params);
+                EXPECT_NEAR(s.ncutValue, expected, 1e-9);
+                EXPECT_EQ(s.cuts, cuts);
+                ++cases;
+            }
+        }
+    }
+    EXPECT_GT(cases, 100);
+}
+
+TEST(ExactNcut, RespectsMinimumSegmentLength)
+{
+    const BandedMatrix w = test::randomBandedGraph(120, 15, 5);
+    ExactNcutParams params;
+    params.minSegmentFrames = 17;
+    const Segmentation s = ExactNcut::segment(w, 6, params);
+    ASSERT_EQ(s.cuts.size(), 5u);
+    int previous = 0;
+    for (int c : s.cuts) {
+        EXPECT_GE(c - previous, 17);
+        previous = c;
+    }
+    EXPECT_GE(120 - previous, 17);
+    EXPECT_EQ(s.labels, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+    EXPECT_EQ(s.status, SegmentationStatus::Ok);
+}
+
+TEST(ExactNcut, MaximumSegmentLengthSolvesTheRestrictedProblemExactly)
+{
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+        const BandedMatrix w = test::randomBandedGraph(13, 4, seed);
+        ExactNcutParams params;
+        params.maxSegmentFrames = 5;
+        const Segmentation s = ExactNcut::segment(w, 4, params);
+        EXPECT_NEAR(s.ncutValue, bruteForceOptimum(w, 4, 1, 5), 1e-9) << seed;
+    }
+}
+
+// Reference DP with no pruning and no band tricks: each segment's cut from its definition.
+double referenceOptimum(const BandedMatrix& w, int k, int minLen)
+{
+    const int n = w.size();
+    std::vector<std::vector<double>> cost(std::size_t(n) + 1, std::vector<double>(std::size_t(n) + 1, kInf));
+    for (int s = 0; s < n; ++s) {
+        for (int e = s + minLen; e <= n; ++e) {
+            double vol = 0.0, within = 0.0;
+            for (int i = s; i < e; ++i)
+                for (int j = std::max(0, i - w.bandwidth()); j <= std::min(n - 1, i + w.bandwidth()); ++j) {
+                    vol += w(i, j);
+                    if (j >= s && j < e)
+                        within += w(i, j);
+                }
+            cost[std::size_t(s)][std::size_t(e)] = (vol - within) / vol;
+        }
+    }
+    std::vector<double> f(std::size_t(n) + 1, kInf), g;
+    for (int e = minLen; e <= n; ++e)
+        f[std::size_t(e)] = cost[0][std::size_t(e)];
+    for (int layer = 2; layer <= k; ++layer) {
+        g.assign(std::size_t(n) + 1, kInf);
+        for (int e = 1; e <= n; ++e)
+            for (int s = 1; s + minLen <= e; ++s)
+                g[std::size_t(e)] = std::min(g[std::size_t(e)], f[std::size_t(s)] + cost[std::size_t(s)][std::size_t(e)]);
+        f.swap(g);
+    }
+    return f[std::size_t(n)];
+}
+
+TEST(ExactNcut, PrunedSearchMatchesAnUnprunedReferenceOnBlockGraphs)
+{
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        std::mt19937 rng(seed);
+        std::vector<int> lengths;
+        int n = 0;
+        while (n < 200) {
+            lengths.push_back(10 + int(rng() % 40));
+            n += lengths.back();
+        }
+        const BandedMatrix w = test::blockGraph(test::contiguousBlocks(lengths), 12 + int(seed) * 5, 1.0, 0.2, 0.5, seed);
+        ExactNcutParams params;
+        params.minSegmentFrames = 3;
+        const ExactNcutSolution solution = ExactNcut::solve(w, 7, params);
+        for (int k : {2, 4, 7})
+            EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], referenceOptimum(w, k, 3), 1e-9) << seed << " k " << k;
+    }
+}
+
+TEST(ExactNcut, RecoversPlantedContiguousBlocks)
+{
+    const std::vector<int> lengths = {40, 25, 60, 35};
+    const BandedMatrix w = test::blockGraph(test::contiguousBlocks(lengths), 30, 1.0, 0.05, 0.1, 9);
+    const Segmentation s = ExactNcut::segment(w, 4);
+    EXPECT_EQ(s.cuts, (std::vector<int>{40, 65, 125}));
+}
+
+TEST(ExactNcut, SingleSegmentHasNoCutsAndZeroNcut)
+{
+    const Segmentation s = ExactNcut::segment(test::randomBandedGraph(30, 5, 1), 1);
+    EXPECT_TRUE(s.cuts.empty());
+    EXPECT_EQ(s.labels, std::vector<int>{0});
+    EXPECT_DOUBLE_EQ(s.ncutValue, 0.0);
+}
+
+TEST(ExactNcut, OptimalNcutIsInfiniteWhenKSegmentsCannotCoverTheClip)
+{
+    ExactNcutParams params;
+    params.maxSegmentFrames = 10;
+    const ExactNcutSolution solution = ExactNcut::solve(test::randomBandedGraph(30, 5, 2), 4, params);
+    EXPECT_TRUE(std::isinf(solution.optimalNcutPerK[0]));
+    EXPECT_TRUE(std::isinf(solution.optimalNcutPerK[1]));
+    EXPECT_TRUE(solution.cutsPerK[1].empty());
+    EXPECT_TRUE(std::isfinite(solution.optimalNcutPerK[2]));
+    EXPECT_TRUE(std::isfinite(solution.optimalNcutPerK[3]));
+}
+
+TEST(ExactNcut, RejectsImpossibleRequests)
+{
+    const BandedMatrix w = test::randomBandedGraph(20, 3, 1);
+    EXPECT_THROW(ExactNcut::segment(w, 0), std::invalid_argument);
+    EXPECT_THROW(ExactNcut::segment(w, 21), std::invalid_argument);
+    ExactNcutParams params;
+    params.minSegmentFrames = 5;
+    EXPECT_THROW(ExactNcut::segment(w, 5, params), std::invalid_argument);
+    EXPECT_NO_THROW(ExactNcut::segment(w, 4, params));
+    params.minSegmentFrames = 0;
+    EXPECT_THROW(ExactNcut::segment(w, 2, params), std::invalid_argument);
+    params = {};
+    params.maxSegmentFrames = 4;
+    EXPECT_THROW(ExactNcut::segment(w, 4, params), std::invalid_argument); // 4 * 4 < 20
+    try {
+        ExactNcutParams p;
+        p.minSegmentFrames = 5;
+        ExactNcut::segment(w, 5, p);
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("N = 20"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ExactNcut, CancelsThroughTheProgressCallback)
+{
+    const BandedMatrix w = test::randomBandedGraph(2000, 20, 3);
+    int calls = 0;
+    const Segmentation s = ExactNcut::segment(w, 5, {}, [&](double) { return ++calls < 4; });
+    EXPECT_EQ(s.status, SegmentationStatus::Cancelled);
+    EXPECT_TRUE(s.cuts.empty());
+    EXPECT_TRUE(s.labels.empty());
+    EXPECT_EQ(calls, 4);
+}
+
+} // namespace
+} // namespace motioncuts
