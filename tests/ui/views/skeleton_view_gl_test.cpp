@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// SkeletonView with real OpenGL 3.3 core: run under xvfb-run (Mesa llvmpipe).
+#include "ui/skeleton_view.h"
+
+#include "synthetic_clip.h"
+#include "tests/support/shared_data.h"
+#include "ui/orbit_camera.h"
+#include "ui/segment_palette.h"
+
+#include <QApplication>
+#include <QTest>
+
+#include <glm/vec4.hpp>
+#include <gtest/gtest.h>
+
+using motioncuts::SkeletonView;
+
+namespace {
+void requireOpenGl()
+{
+    const QString reason = SkeletonView::probeOpenGl();
+    if (reason.isEmpty()) return;
+    if (motioncuts::test::runningInCi()) FAIL() << "CI=true but OpenGL 3.3 is unavailable: " << reason.toStdString();
+    GTEST_SKIP() << "OpenGL 3.3 unavailable: " << reason.toStdString();
+}
+
+/// Pixel of world point `p` in a w x h framebuffer.
+QPoint project(const motioncuts::OrbitCamera& camera, glm::vec3 p, int w, int h)
+{
+    const glm::vec4 clip = camera.projectionMatrix(float(w) / float(h)) * camera.viewMatrix() * glm::vec4(p, 1.0f);
+    const float x = (clip.x / clip.w * 0.5f + 0.5f) * float(w);
+    const float y = (1.0f - (clip.y / clip.w * 0.5f + 0.5f)) * float(h);
+    return {int(x), int(y)};
+}
+
+bool isBackgroundOrGrid(QColor c)
+{
+    // Clear colour (0.16, 0.17, 0.20) and the grey grid lines: low saturation, dark.
+    return c.saturation() < 60 && c.value() < 140;
+}
+} // namespace
+
+TEST(SkeletonViewGl, RendersTheSkeletonInItsSegmentColour)
+{
+    requireOpenGl();
+    SkeletonView view;
+    ASSERT_TRUE(view.openGlAvailable()) << view.unavailableMessage().toStdString();
+    view.resize(400, 400);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    auto clip = motioncuts::test::syntheticClip(60, 1);
+    view.setClip(clip);
+    motioncuts::SegmentOverlay overlay;
+    overlay.firstFrame = 1;
+    overlay.lastFrame = 60;
+    overlay.cuts = {30};
+    overlay.labels = {2, 4};
+    view.setOverlay(overlay);
+    view.setFrame(10);
+    const QImage image = view.grabFramebuffer();
+    ASSERT_FALSE(image.isNull());
+    ASSERT_NE(view.camera(), nullptr);
+    // The head end at frame 10: root (0.09, 1, 0) + spine 0.5 + head 0.25 straight up.
+    const QPoint head = project(*view.camera(), {0.09f, 1.75f, 0.0f}, image.width(), image.height());
+    ASSERT_TRUE(image.rect().contains(head));
+    int drawn = 0;
+    for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx)
+            if (image.rect().contains(head + QPoint(dx, dy)) && !isBackgroundOrGrid(image.pixelColor(head + QPoint(dx, dy)))) ++drawn;
+    EXPECT_GT(drawn, 5) << "nothing drawn at the head joint " << head.x() << "," << head.y();
+    // Bones of segment 0 use label 2's colour (bluish green), possibly shaded.
+    auto countNear = [&](const QImage& img, QColor target) {
+        int n = 0;
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x) {
+                const QColor c = img.pixelColor(x, y);
+                if (std::abs(c.hue() - target.hue()) < 8 && c.saturation() > 150) ++n;
+            }
+        return n;
+    };
+    const QColor green = motioncuts::SegmentPalette::colour(2);
+    EXPECT_GT(countNear(image, green), 50);
+    // In the second segment the colour switches to label 4 (blue) and the green is gone.
+    view.setFrame(40);
+    const QImage second = view.grabFramebuffer();
+    EXPECT_EQ(countNear(second, green), 0);
+    EXPECT_GT(countNear(second, motioncuts::SegmentPalette::colour(4)), 50);
+}
+
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
