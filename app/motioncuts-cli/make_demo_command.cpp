@@ -1,11 +1,47 @@
 // SPDX-License-Identifier: MIT
+// motioncuts-cli make-demo --out DIR [--force]: writes the generated demo clip.
+#include "arguments.h"
 #include "command.h"
+
+#include "core/io/amc_writer.h"
+#include "core/io/asf_writer.h"
+#include "core/io/cuts_writer.h"
+#include "core/io/demo_clip.h"
+
+#include <filesystem>
+#include <ostream>
+#include <stdexcept>
 
 namespace motioncuts::cli {
 
-int runMakeDemo(const std::vector<std::string>&, std::ostream&)
+int runMakeDemo(const std::vector<std::string>& args, std::ostream& out)
 {
-    throw UsageError{"'make_demo' is not implemented yet"};
+    namespace fs = std::filesystem;
+    const Arguments arguments(args, {"out"}, {"force"});
+    if (!arguments.positionals().empty())
+        throw UsageError{"make-demo takes no positional arguments"};
+    const fs::path folder = arguments.required("out");
+    const WriteOptions options{arguments.has("force")};
+    const fs::path asf = folder / "demo.asf";
+    const fs::path amc = folder / "demo.amc";
+    const fs::path truth = folder / "demo_groundtruth.csv";
+    // Check all three first so a refused run writes nothing at all.
+    if (!options.overwrite)
+        for (const fs::path& path : {asf, amc, truth})
+            if (fs::exists(path))
+                throw std::runtime_error(path.string() + " exists; pass --force to overwrite");
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec)
+        throw std::runtime_error("cannot create output folder '" + folder.string() + "': " + ec.message());
+
+    const Clip clip = makeDemoClip();
+    AsfWriter::write(asf, clip.skeleton, options);
+    AmcWriter::write(amc, clip, 0, clip.motion.frameCount() - 1, options);
+    writeCutsCsv(truth, demoGroundTruth(), options);
+    out << "wrote " << asf.string() << ", " << amc.string() << " (" << clip.motion.frameCount() << " frames at "
+        << clip.motion.fps << " fps) and " << truth.string() << '\n';
+    return ExitOk;
 }
 
 } // namespace motioncuts::cli
