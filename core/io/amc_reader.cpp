@@ -210,28 +210,42 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
 
         double* out = motion.values.data() + size_t(row) * channels + size_t(offsets[size_t(bone)]);
         const size_t dofCount = info.dofs.size();
+        // Hot loop: numbers are parsed in place, straight from the line, no tokenising first.
+        const char* p = token.data() + token.size();
+        const char* const lineEnd = scanner.line().data() + scanner.line().size();
         for (size_t k = 0; k < dofCount; ++k) {
-            const std::string_view value = scanner.nextToken();
-            if (value.empty())
+            while (p < lineEnd && TextScanner::isSpace(*p))
+                ++p;
+            if (p == lineEnd || *p == '#')
                 scanner.fail("bone " + TextScanner::quote(info.name) + " has " + std::to_string(k) + " values; expected "
                                  + std::to_string(dofCount) + " (" + dofList(info) + ")"
                                  + (scanner.atEnd() ? " (file truncated?)" : ""),
-                             scanner.line().substr(scanner.line().size()));
-            // Fast path: from_chars straight into the frame; anything odd takes the checked path.
+                             std::string_view(lineEnd, 0));
             double number = 0.0;
-            const char* end = value.data() + value.size();
-            const auto [stop, ec] = std::from_chars(value.data(), end, number);
-            if (ec != std::errc() || stop != end || !(std::abs(number) <= kMaxMagnitude))
-                number = scanner.toDouble(value, "value of " + info.name + " " + std::string(channelName(info.dofs[k])),
+            const char* stop = p;
+            if (!TextScanner::parseShortDecimal(p, lineEnd, number, stop) || (stop < lineEnd && !TextScanner::isSpace(*stop))
+                || !(std::abs(number) <= kMaxMagnitude)) {
+                // Anything unusual: the checked path parses it or explains what is wrong.
+                stop = p;
+                while (stop < lineEnd && !TextScanner::isSpace(*stop))
+                    ++stop;
+                number = scanner.toDouble(std::string_view(p, size_t(stop - p)),
+                                          "value of " + info.name + " " + std::string(channelName(info.dofs[k])),
                                           kMaxMagnitude);
+            }
             out[k] = number;
+            p = stop;
         }
-        if (!scanner.lineDone()) {
-            const std::string_view extra = scanner.nextToken();
+        while (p < lineEnd && TextScanner::isSpace(*p))
+            ++p;
+        if (p < lineEnd && *p != '#') {
+            const char* stop = p;
+            while (stop < lineEnd && !TextScanner::isSpace(*stop))
+                ++stop;
             scanner.fail("bone " + TextScanner::quote(info.name) + " has more than " + std::to_string(dofCount)
                              + " values; expected " + std::to_string(dofCount)
                              + (dofCount ? " (" + dofList(info) + ")" : std::string(" (it has no dofs)")),
-                         extra);
+                         std::string_view(p, size_t(stop - p)));
         }
     }
     if (!haveFrame)

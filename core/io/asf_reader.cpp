@@ -295,14 +295,14 @@ void AsfParser::parseBone(int beginLine)
             const std::string_view name = m_scanner.nextToken();
             if (name.empty())
                 m_scanner.fail("expected a bone name after 'name'", item);
+            if (haveName)
+                m_scanner.fail("second 'name' in one bone", name);
             const auto [it, inserted] = m_byName.emplace(folded(name), int(m_fileBones.size()));
             if (!inserted)
                 m_scanner.fail("duplicate bone name " + TextScanner::quote(name)
                                    + (it->second == 0 ? std::string(" (the root is always called root)")
                                                       : " (first defined at line " + std::to_string(m_boneLines[size_t(it->second)]) + ")"),
                                name);
-            if (haveName)
-                m_scanner.fail("second 'name' in one bone", name);
             bone.name = std::string(name);
             haveName = true;
         } else if (equalsIgnoringCase(item, "direction")) {

@@ -90,13 +90,6 @@ void TextScanner::pushBack()
     m_cursor = 0;
 }
 
-bool TextScanner::isSeparator(char c) const
-{
-    if (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f')
-        return true;
-    return !m_separators.empty() && m_separators.find(c) != std::string_view::npos;
-}
-
 std::string_view TextScanner::nextToken()
 {
     const size_t n = m_line.size();

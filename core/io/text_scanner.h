@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -60,8 +61,21 @@ public:
     /// Truncates `token` for quoting in a message (long garbage must not flood the error).
     static std::string quote(std::string_view token);
 
+    /// Space, tab, CR, VT, FF.
+    static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+    /// Fast exact path for short decimals ("-88.1261", "1.39149e-015"): at most 19 digits whose
+    /// value is <= 2^53 with a power of ten within 1e±22, so one IEEE multiply or divide of exact
+    /// operands gives the correctly rounded double (Clinger's fast path), bit-identical to
+    /// std::from_chars. Returns false, touching nothing, for anything else (callers then use
+    /// from_chars / toDouble). On success `stop` is just past the number.
+    static bool parseShortDecimal(const char* first, const char* last, double& value, const char*& stop);
+
 private:
-    bool isSeparator(char c) const;
+    bool isSeparator(char c) const
+    {
+        return isSpace(c) || (!m_separators.empty() && m_separators.find(c) != std::string_view::npos);
+    }
 
     std::string_view m_text;
     std::string m_path;
@@ -72,6 +86,62 @@ private:
     size_t m_cursor = 0; // offset of the next token within m_line
     int m_lineNumber = 0;
 };
+
+inline bool TextScanner::parseShortDecimal(const char* first, const char* last, double& value, const char*& stop)
+{
+    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const char* p = first;
+    bool negative = false;
+    if (p < last && (*p == '-' || *p == '+')) {
+        negative = *p == '-';
+        ++p;
+    }
+    std::uint64_t mantissa = 0;
+    int digits = 0;
+    int exponent = 0;
+    while (p < last && unsigned(*p - '0') < 10u) {
+        mantissa = mantissa * 10 + unsigned(*p - '0');
+        ++digits;
+        ++p;
+    }
+    if (p < last && *p == '.') {
+        ++p;
+        while (p < last && unsigned(*p - '0') < 10u) {
+            mantissa = mantissa * 10 + unsigned(*p - '0');
+            ++digits;
+            --exponent;
+            ++p;
+        }
+    }
+    if (digits == 0 || digits > 19)
+        return false;
+    if (p < last && (*p == 'e' || *p == 'E')) {
+        const char* q = p + 1;
+        bool negativeExponent = false;
+        if (q < last && (*q == '-' || *q == '+')) {
+            negativeExponent = *q == '-';
+            ++q;
+        }
+        int e = 0, expDigits = 0;
+        while (q < last && unsigned(*q - '0') < 10u && expDigits < 6) {
+            e = e * 10 + (*q - '0');
+            ++expDigits;
+            ++q;
+        }
+        if (expDigits == 0 || (q < last && unsigned(*q - '0') < 10u))
+            return false;
+        exponent += negativeExponent ? -e : e;
+        p = q;
+    }
+    if (mantissa > (std::uint64_t(1) << 53) || exponent < -22 || exponent > 22)
+        return false;
+    double v = double(mantissa);
+    v = exponent < 0 ? v / kPow10[-exponent] : v * kPow10[exponent];
+    value = negative ? -v : v;
+    stop = p;
+    return true;
+}
 
 /// ASCII case-insensitive equality (keywords and bone names).
 bool equalsIgnoringCase(std::string_view a, std::string_view b);

@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -123,6 +127,41 @@ TEST(AmcReader, ReadsCmu86_09Values)
     EXPECT_DOUBLE_EQ(value(m, s, 2399, "rhumerus", 0), 8.07146);
     EXPECT_DOUBLE_EQ(value(m, s, 2399, "rhumerus", 2), -89.66);
     EXPECT_DOUBLE_EQ(value(m, s, 2399, "rfoot", 1), 3.02319);
+}
+
+TEST(AmcReader, EveryValueOf86_01IsBitIdenticalToStrtod)
+{
+    const auto path = test::sharedFile("cmu/86/86_01.amc");
+    MOTIONCUTS_REQUIRE_SHARED(path);
+    const Skeleton s = AsfReader::readFile(test::sharedFile("cmu/86/86.asf").string());
+    const Motion m = AmcReader::readFile(path.string(), s);
+    const std::vector<int> offsets = s.channelOffsets();
+    // An independent, naive reading of the same file.
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    int row = -1;
+    size_t compared = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == ':')
+            continue;
+        std::istringstream fields(line);
+        std::string first;
+        fields >> first;
+        if (first.find_first_not_of("0123456789") == std::string::npos) {
+            ++row;
+            continue;
+        }
+        const int bone = s.findBone(first);
+        ASSERT_GE(bone, 0) << first;
+        std::string number;
+        for (int k = 0; fields >> number; ++k) {
+            const double expected = std::strtod(number.c_str(), nullptr);
+            const double got = m.frame(row)[size_t(offsets[size_t(bone)] + k)];
+            ASSERT_EQ(std::memcmp(&expected, &got, sizeof got), 0) << "row " << row << " " << first << " " << number;
+            ++compared;
+        }
+    }
+    EXPECT_EQ(compared, m.values.size());
 }
 
 TEST(AmcReader, FrameNumbersMayStartAnywhere)

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <random>
 #include <string>
 
 using motioncuts::ParseError;
@@ -100,6 +104,54 @@ TEST(TextScanner, NumbersAreCheckedForSyntaxFinitenessAndRange)
         }
     }
     EXPECT_THROW(scanner.nextDouble("v"), ParseError); // line ends early
+}
+
+TEST(TextScanner, ShortDecimalFastPathIsBitIdenticalToFromChars)
+{
+    std::mt19937_64 rng(20240601);
+    std::uniform_int_distribution<int> digitsDist(1, 19), pointDist(0, 19), expDist(-30, 30), formDist(0, 3);
+    char buffer[64];
+    int fastTaken = 0;
+    for (int i = 0; i < 200'000; ++i) {
+        // Random decimal text: sign, 1..19 digits, optional point and exponent (CMU style e-015 too).
+        std::string text = (rng() & 1) ? "-" : "";
+        const int digits = digitsDist(rng);
+        const int point = pointDist(rng);
+        for (int d = 0; d < digits; ++d) {
+            if (d == point && d > 0)
+                text += '.';
+            text += char('0' + rng() % 10);
+        }
+        const int form = formDist(rng);
+        if (form == 1)
+            text += "e" + std::to_string(expDist(rng));
+        else if (form == 2)
+            std::snprintf(buffer, sizeof buffer, "e%+04d", expDist(rng)), text += buffer;
+        double fast = 0.0, reference = 0.0;
+        const char* stop = nullptr;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), reference);
+        ASSERT_EQ(ec, std::errc()) << text;
+        if (TextScanner::parseShortDecimal(text.data(), text.data() + text.size(), fast, stop)) {
+            ++fastTaken;
+            ASSERT_EQ(stop, end) << text;
+            ASSERT_EQ(std::memcmp(&fast, &reference, sizeof fast), 0) << text << ": " << fast << " vs " << reference;
+        }
+    }
+    EXPECT_GT(fastTaken, 50'000); // the fast path must actually be exercised
+}
+
+TEST(TextScanner, ShortDecimalFastPathDeclinesWhatItCannotDoExactly)
+{
+    double v = 0.0;
+    const char* stop = nullptr;
+    for (const char* text : {"nan", "inf", "", "-", ".", "1e", "1e+", "12345678901234567890", "9007199254740993", "1e23",
+                             "1e-23", "abc"}) {
+        EXPECT_FALSE(TextScanner::parseShortDecimal(text, text + std::strlen(text), v, stop)) << text;
+    }
+    const char* text = "-88.1261 rest";
+    ASSERT_TRUE(TextScanner::parseShortDecimal(text, text + std::strlen(text), v, stop));
+    EXPECT_EQ(v, -88.1261);
+    EXPECT_EQ(stop, text + 8);
 }
 
 TEST(TextScanner, QuoteTruncatesLongTokens)

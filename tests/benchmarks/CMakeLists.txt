@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: MIT
+# Google Benchmark programs. Run them by hand (they are not CTest tests: speed is measured
+# here, never asserted in unit tests), e.g. ./read_benchmark --benchmark_min_time=1
+find_package(benchmark REQUIRED)
+
+# motioncuts_add_benchmark(NAME SOURCES a.cpp ... LIBS lib...): one benchmark executable with
+# the shared data folder as the MOTIONCUTS_SHARED_DATA_DIR compile definition.
+function(motioncuts_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE MOTIONCUTS_SHARED_DATA_DIR="${MOTIONCUTS_SHARED_DATA}")
+  target_link_libraries(${name} PRIVATE benchmark::benchmark ${ARG_LIBS} motioncuts::warnings)
+endfunction()
+
+motioncuts_add_benchmark(read_benchmark SOURCES read_benchmark.cpp LIBS motioncuts::core_io)
+
+# MSG heatmap image build and repaint at N = 5,000 (views engineer; needs the Qt UI).
+if(TARGET motioncuts::ui)
+  motioncuts_add_benchmark(heatmap_benchmark SOURCES heatmap_benchmark.cpp LIBS motioncuts::ui)
+endif()
