@@ -90,11 +90,23 @@ void SkeletonGlWidget::setTrajectories(std::shared_ptr<const JointTrajectories> 
 
 void SkeletonGlWidget::frameAll()
 {
-    const glm::vec3 centre = 0.5f * (m_boundsMin + m_boundsMax);
-    const float radius = std::max(0.9f, 0.5f * glm::length(m_boundsMax - m_boundsMin));
-    m_camera.setDistanceLimits(0.2f, std::max(50.0f, radius * 20.0f));
+    // Frame the figure at the current frame (not the whole capture area, where it looks
+    // tiny); following the root then keeps it in view as it walks around.
+    glm::vec3 lo(-0.5f), hi(0.5f);
+    if (m_trajectories && m_trajectories->frameCount > 0 && m_trajectories->jointCount > 0) {
+        const int row = currentRow();
+        lo = hi = glm::vec3(m_trajectories->at(row, 0));
+        for (int j = 1; j < m_trajectories->jointCount; ++j) {
+            lo = glm::min(lo, glm::vec3(m_trajectories->at(row, j)));
+            hi = glm::max(hi, glm::vec3(m_trajectories->at(row, j)));
+        }
+    }
+    const glm::vec3 centre = 0.5f * (lo + hi);
+    const float radius = std::max(0.9f, 0.5f * glm::length(hi - lo));
+    const float extent = glm::length(m_boundsMax - m_boundsMin);
+    m_camera.setDistanceLimits(0.2f, std::max(50.0f, extent * 5.0f));
     m_camera.frame(centre, radius);
-    if (m_followRoot && m_trajectories) m_followOffset = m_camera.target() - rootAt(currentRow());
+    if (m_trajectories) m_followOffset = m_camera.target() - rootAt(currentRow());
     update();
 }
 
@@ -130,11 +142,8 @@ void SkeletonGlWidget::setFollowRoot(bool follow)
 {
     if (follow == m_followRoot) return;
     m_followRoot = follow;
-    if (follow && m_trajectories) {
-        // Start following from the root's current place, keeping the figure centred.
-        m_followOffset = glm::vec3(0.0f, m_camera.target().y - rootAt(currentRow()).y, 0.0f);
-        m_camera.setTarget(rootAt(currentRow()) + m_followOffset);
-    }
+    // Keep whatever offset the user has panned to; the target then moves with the root.
+    if (follow && m_trajectories) m_followOffset = m_camera.target() - rootAt(currentRow());
     update();
 }
 

@@ -38,7 +38,7 @@ public:
     int frame() const { return m_frame; }
     OrbitCamera& camera() { return m_camera; }
     const OrbitCamera& camera() const { return m_camera; }
-    /// Frames the whole motion (the bounding box of every joint over all frames).
+    /// Frames the figure at the current frame (double-click does this too).
     void frameAll();
 
 signals:
@@ -70,7 +70,7 @@ private:
     int m_frame = INT_MIN;
     SegmentOverlay m_overlay;
     bool m_hasOverlay = false;
-    bool m_followRoot = false;
+    bool m_followRoot = true; // a walking figure leaves a fixed view quickly
     glm::vec3 m_followOffset{0.0f};
     OrbitCamera m_camera;
     float m_groundHeight = 0.0f;

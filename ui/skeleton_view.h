@@ -40,7 +40,7 @@ public:
     /// Source frame number to show (clamped to the clip).
     void setFrame(int frameNumber);
     void setOverlay(const SegmentOverlay& overlay);
-    /// Keep the camera target on the root as the figure moves.
+    /// Keep the camera target on the root as the figure moves (default: on).
     void setFollowRoot(bool follow);
 
     bool openGlAvailable() const { return m_gl != nullptr; }
