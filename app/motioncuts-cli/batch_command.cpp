@@ -61,7 +61,7 @@ std::pair<int, int> parseShard(const std::string& text)
 
 int runBatch(const std::vector<std::string>& args, std::ostream& out)
 {
-    const Arguments a(args, {"out", "jobs", "shard", "sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "min-segment", "asf"},
+    const Arguments a(args, {"out", "jobs", "shard", "sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "min-segment", "window", "asf"},
                       {"auto", "auto-sigma", "auto-k"});
     if (a.positionals().size() != 1)
         throw UsageError{"batch takes exactly one input folder"};

@@ -31,6 +31,9 @@ SegmentationParams segmentationParamsFrom(const Arguments& args)
     params.minSegmentSeconds = args.number("min-segment", params.minSegmentSeconds);
     if (!(params.minSegmentSeconds >= 0.0))
         throw UsageError{"--min-segment must be >= 0 seconds"};
+    params.featureWindowSeconds = args.number("window", params.featureWindowSeconds);
+    if (!(params.featureWindowSeconds > 0.0))
+        throw UsageError{"--window must be a positive number of seconds"};
     if (const auto name = args.value("method")) {
         const auto method = methodFromName(*name);
         if (!method)

@@ -83,7 +83,7 @@ void printHeader(std::ostream& out)
 
 int runEvaluate(const std::vector<std::string>& args, std::ostream& out)
 {
-    const Arguments a(args, {"gt", "trial", "asf", "fps", "working-fps", "sigma", "k", "min-segment"},
+    const Arguments a(args, {"gt", "trial", "asf", "fps", "working-fps", "sigma", "k", "min-segment", "window"},
                       {"sweep-sigma", "no-auto"});
     if (a.positionals().empty())
         throw UsageError{"evaluate needs at least one CLIP.amc"};
@@ -101,6 +101,7 @@ int runEvaluate(const std::vector<std::string>& args, std::ostream& out)
         SegmentationParams base;
         base.workingFps = a.number("working-fps", base.workingFps);
         base.minSegmentSeconds = a.number("min-segment", base.minSegmentSeconds);
+        base.featureWindowSeconds = a.number("window", base.featureWindowSeconds);
         const auto paper = kPaperSettings.find(trial);
         base.sigmaFrames = a.number("sigma", paper != kPaperSettings.end() ? paper->second.second : 150.0);
         const int paperK = a.integer("k", paper != kPaperSettings.end() ? paper->second.first : int(truth.segments.size()));

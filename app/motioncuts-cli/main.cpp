@@ -18,7 +18,7 @@ commands:
   info CLIP.amc [--asf FILE] [--fps F]
   export CLIP.amc --range A:B --out DIR [--format amc|bvh] [--asf FILE] [--force]
   segment CLIP.amc [--sigma S] [--k K] [--method spectral|exact|pca|ppca|gmm] [--auto]
-          [--features NAME] [--fps F] [--asf FILE] --out cuts.csv|cuts.json
+          [--features NAME] [--window S] [--fps F] [--asf FILE] --out cuts.csv|cuts.json
   evaluate --gt FILE [--trial 86_01] [--sweep-sigma] CLIP.amc...
   batch DIR --out DIR [--jobs N]
   bench [CLIP.amc]

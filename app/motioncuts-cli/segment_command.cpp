@@ -15,7 +15,7 @@ namespace motioncuts::cli {
 
 int runSegment(const std::vector<std::string>& args, std::ostream& out)
 {
-    const Arguments a(args, {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment"},
+    const Arguments a(args, {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment", "window"},
                       {"auto", "auto-sigma", "auto-k", "force"});
     if (a.positionals().size() != 1)
         throw UsageError{"segment takes exactly one CLIP.amc"};

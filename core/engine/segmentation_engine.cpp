@@ -26,8 +26,8 @@ namespace {
 /// Entries of t = exp(-|i-j|/sigma) below this are dropped from W (see MotionSimilarityGraph).
 constexpr double kTemporalTolerance = 1e-4;
 
-/// Identifies a feature matrix: the set and the working rate.
-using FeatureKey = std::pair<FeatureSet, double>;
+/// Identifies a feature matrix: the set, the working rate and the summary window.
+using FeatureKey = std::tuple<FeatureSet, double, double>;
 
 /// Scales one progress callback onto the sub-range [from, to].
 ProgressCallback subRange(const ProgressCallback& progress, double from, double to)
@@ -37,10 +37,12 @@ ProgressCallback subRange(const ProgressCallback& progress, double from, double 
     return [progress, from, to](double f) { return progress(from + (to - from) * f); };
 }
 
-FeatureOptions featureOptionsFor(FeatureSet set, double workingFps)
+FeatureOptions featureOptionsFor(const SegmentationParams& params)
 {
+    const FeatureSet set = params.featureSet;
     FeatureOptions options;
-    options.workingFps = workingFps;
+    options.workingFps = params.workingFps;
+    options.windowSeconds = params.featureWindowSeconds;
     // The rich sets carry a few hundred correlated columns; their leading principal axes
     // keep the frame distances (and so w) almost unchanged at a fraction of the cost.
     if (set == FeatureSet::Windowed || set == FeatureSet::JointAngles) {
@@ -48,6 +50,13 @@ FeatureOptions featureOptionsFor(FeatureSet set, double workingFps)
         options.maxReducedDimension = 48;
     }
     return options;
+}
+
+FeatureKey featureKey(const SegmentationParams& params)
+{
+    // The window only shapes the windowed set; keep one cache entry for the others.
+    const double window = params.featureSet == FeatureSet::Windowed ? params.featureWindowSeconds : 0.0;
+    return {params.featureSet, params.workingFps, window};
 }
 
 void validate(const SegmentationParams& params)
@@ -58,6 +67,8 @@ void validate(const SegmentationParams& params)
         throw std::invalid_argument("sigma must be a positive number of frames, got " + std::to_string(params.sigmaFrames));
     if (!params.autoK && params.k < 1)
         throw std::invalid_argument("K must be at least 1, got " + std::to_string(params.k));
+    if (!(params.featureWindowSeconds > 0.0) || !std::isfinite(params.featureWindowSeconds))
+        throw std::invalid_argument("feature window must be a positive number of seconds");
     if (!(params.minSegmentSeconds >= 0.0))
         throw std::invalid_argument("minimum segment duration must be >= 0 s");
 }
@@ -67,7 +78,7 @@ void validate(const SegmentationParams& params)
 struct SegmentationEngine::Cache {
     std::map<FeatureKey, std::shared_ptr<const FeatureMatrix>> features;
     std::map<FeatureKey, std::shared_ptr<const FrameSimilarity>> similarity;
-    std::map<std::tuple<FeatureSet, double, double>, std::shared_ptr<const BandedMatrix>> graphs;
+    std::map<std::pair<FeatureKey, double>, std::shared_ptr<const BandedMatrix>> graphs;
 };
 
 SegmentationEngine::SegmentationEngine(std::shared_ptr<const Clip> clip)
@@ -84,11 +95,11 @@ std::shared_ptr<const FeatureMatrix> SegmentationEngine::features(const Segmenta
                                                                   const ProgressCallback& progress)
 {
     std::lock_guard lock(m_mutex);
-    const FeatureKey key{params.featureSet, params.workingFps};
+    const FeatureKey key = featureKey(params);
     auto& slot = m_cache->features[key];
     if (!slot)
         slot = std::make_shared<const FeatureMatrix>(FeatureExtractor::extract(
-            *m_clip, params.featureSet, featureOptionsFor(params.featureSet, params.workingFps), progress));
+            *m_clip, params.featureSet, featureOptionsFor(params), progress));
     return slot;
 }
 
@@ -96,14 +107,14 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graph(const Segmentation
                                                               const ProgressCallback& progress)
 {
     std::lock_guard lock(m_mutex);
-    const auto key = std::make_tuple(params.featureSet, params.workingFps, params.sigmaFrames);
+    const auto key = std::make_pair(featureKey(params), params.sigmaFrames);
     if (auto found = m_cache->graphs.find(key); found != m_cache->graphs.end())
         return found->second;
 
     const auto featureMatrix = features(params, subRange(progress, 0.0, 0.4));
     const int n = featureMatrix->frameCount();
     const int band = MotionSimilarityGraph::bandFor(params.sigmaFrames, kTemporalTolerance, n);
-    auto& similarity = m_cache->similarity[{params.featureSet, params.workingFps}];
+    auto& similarity = m_cache->similarity[featureKey(params)];
     if (!similarity || similarity->maxOffset() < band) {
         // Grow generously: dragging sigma upwards should not recompute w at every step.
         const int offset = std::min(std::max(n - 1, 0), std::max(band, similarity ? 2 * similarity->maxOffset() : band));
@@ -126,7 +137,7 @@ std::vector<float> SegmentationEngine::neighbourSimilarity(const SegmentationPar
     if (!(p.sigmaFrames > 0.0))
         p.sigmaFrames = 1.0;
     graph(p); // makes sure the frame similarity exists
-    return m_cache->similarity[{params.featureSet, params.workingFps}]->neighbourSimilarity();
+    return m_cache->similarity[featureKey(params)]->neighbourSimilarity();
 }
 
 std::vector<int> SegmentationEngine::workingFrameNumbers(const SegmentationParams& params)
