@@ -143,9 +143,26 @@ ExactNcutSolution ExactNcut::solve(const BandedMatrix& W, int K, const ExactNcut
             const double* prev = layer(k - 1);
             double best = kInf;
             int bestS = -1;
-            for (int s = std::max(lo, shortLo); s <= sMax; ++s) {
-                const double c = prev[s] + shortCost[std::size_t(s - shortLo)];
-                if (c < best) { best = c; bestS = s; }
+            {
+                // Minimum over four independent chains (the loop is latency-bound on min),
+                // then the first index reaching it.
+                const int from = std::max(lo, shortLo);
+                const double* sc = shortCost.data();
+                double m0 = kInf, m1 = kInf, m2 = kInf, m3 = kInf;
+                int s = from;
+                for (; s + 3 <= sMax; s += 4) {
+                    const std::size_t o = std::size_t(s - shortLo);
+                    m0 = std::min(m0, prev[s] + sc[o]);
+                    m1 = std::min(m1, prev[s + 1] + sc[o + 1]);
+                    m2 = std::min(m2, prev[s + 2] + sc[o + 2]);
+                    m3 = std::min(m3, prev[s + 3] + sc[o + 3]);
+                }
+                for (; s <= sMax; ++s)
+                    m0 = std::min(m0, prev[s] + sc[std::size_t(s - shortLo)]);
+                const double m = std::min(std::min(m0, m1), std::min(m2, m3));
+                if (m < best)
+                    for (s = from; s <= sMax; ++s)
+                        if (prev[s] + sc[std::size_t(s - shortLo)] == m) { best = m; bestS = s; break; }
             }
             if (lo <= longHi) {
                 // Warm start from the previous end's choice: a good bound prunes more blocks.
