@@ -19,3 +19,4 @@ motioncuts_add_benchmark(read_benchmark SOURCES read_benchmark.cpp LIBS motioncu
 if(TARGET motioncuts::ui)
   motioncuts_add_benchmark(heatmap_benchmark SOURCES heatmap_benchmark.cpp LIBS motioncuts::ui)
 endif()
+motioncuts_add_benchmark(segment_benchmark SOURCES segment_benchmark.cpp LIBS motioncuts::core_segment)

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// Speed of the graph and Ncut stages on synthetic clips shaped like CMU 86_01 (N = 1,145
+// working frames at 30 fps, 4,579 at 120 fps; 7 behaviours) and a long 15,000-frame clip.
+// Run: ./segment_benchmark --benchmark_min_time=0.5
+#include "core/graph/frame_similarity.h"
+#include "core/graph/motion_similarity_graph.h"
+#include "core/segment/exact_ncut.h"
+#include "core/segment/spectral_ncut.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+
+namespace motioncuts {
+namespace {
+
+// Behaviours as periodic feature patterns (a gait-like cycle per behaviour) plus noise.
+Eigen::MatrixXd syntheticClip(int n, int behaviours, int d, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_real_distribution<double> u(0.5, 2.0);
+    Eigen::MatrixXd x(n, d);
+    const int length = n / behaviours;
+    for (int b = 0; b < behaviours; ++b) {
+        Eigen::VectorXd mean(d), amplitude(d), phase(d);
+        for (int j = 0; j < d; ++j) { mean[j] = g(rng); amplitude[j] = u(rng) * 0.5; phase[j] = 6.28 * u(rng); }
+        const double period = 20.0 + 20.0 * u(rng);
+        for (int i = b * length; i < (b + 1 == behaviours ? n : (b + 1) * length); ++i)
+            for (int j = 0; j < d; ++j)
+                x(i, j) = mean[j] + amplitude[j] * std::sin(6.283 * i / period + phase[j]) + 0.1 * g(rng);
+    }
+    return x;
+}
+
+constexpr double kSigma = 150.0;
+constexpr double kTolerance = 1e-4;
+
+struct Fixture {
+    Eigen::MatrixXd features;
+    FrameSimilarity similarity;
+    BandedMatrix W;
+};
+
+const Fixture& fixture(int n)
+{
+    static std::map<int, std::unique_ptr<Fixture>> cache;
+    auto& slot = cache[n];
+    if (!slot) {
+        slot = std::make_unique<Fixture>();
+        slot->features = syntheticClip(n, n > 5000 ? 10 : 7, 30, 42);
+        slot->similarity = FrameSimilarity::compute(slot->features, MotionSimilarityGraph::bandFor(kSigma, kTolerance, n));
+        slot->W = MotionSimilarityGraph::build(slot->similarity, kSigma, kTolerance);
+    }
+    return *slot;
+}
+
+void BM_FrameSimilarity(benchmark::State& state)
+{
+    const int n = int(state.range(0));
+    const Fixture& f = fixture(n);
+    const int offset = MotionSimilarityGraph::bandFor(kSigma, kTolerance, n);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(FrameSimilarity::compute(f.features, offset));
+    state.counters["band"] = offset;
+}
+
+void BM_BuildW(benchmark::State& state)
+{
+    const Fixture& f = fixture(int(state.range(0)));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(MotionSimilarityGraph::build(f.similarity, kSigma, kTolerance));
+    state.counters["band"] = f.W.bandwidth();
+    state.counters["MB"] = double(f.W.memoryBytes()) / 1e6;
+}
+
+void BM_Spectral(benchmark::State& state)
+{
+    const Fixture& f = fixture(int(state.range(0)));
+    const int k = int(state.range(1));
+    SpectralNcutParams params;
+    params.minSegmentFrames = 30;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(SpectralNcut::segment(f.W, k, params));
+    state.counters["band"] = f.W.bandwidth();
+}
+
+void BM_Exact(benchmark::State& state)
+{
+    const Fixture& f = fixture(int(state.range(0)));
+    const int k = int(state.range(1));
+    ExactNcutParams params;
+    params.minSegmentFrames = 30;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(ExactNcut::segment(f.W, k, params));
+    state.counters["band"] = f.W.bandwidth();
+}
+
+BENCHMARK(BM_FrameSimilarity)->Arg(1145)->Arg(4579)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildW)->Arg(1145)->Arg(4579)->Arg(15000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Spectral)->Args({1145, 7})->Args({4579, 7})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Exact)->Args({1145, 7})->Args({4579, 7})->Args({15000, 10})->Unit(benchmark::kMillisecond);
+
+} // namespace
+} // namespace motioncuts
+
+BENCHMARK_MAIN();
