@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: MIT
-motioncuts_add_test(quaternion_features_test SOURCES quaternion_features_test.cpp LIBS motioncuts::core_features)
+motioncuts_add_test(quaternion_features_test SOURCES quaternion_features_test.cpp LIBS motioncuts::core_features motioncuts::core_io)

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "core/features/quaternion_features.h"
+#include "core/io/clip_loader.h"
+#include "tests/support/shared_data.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -172,4 +176,43 @@ TEST(QuaternionFeatures, EmptyMotionGivesNoRows)
     const FeatureMatrix f = quaternionFeatures(clip, 30.0);
     EXPECT_EQ(f.frameCount(), 0);
     EXPECT_EQ(f.dimension(), 12);
+}
+
+TEST(QuaternionFeatures, RealCmuClipAt30Fps)
+{
+    const auto amc = test::sharedFile("cmu/86/86_01.amc");
+    const auto asf = test::sharedFile("cmu/86/86.asf");
+    // MOTIONCUTS_REQUIRE_SHARED's parameter is called `path` and it also writes
+    // std::filesystem::path, so its argument must be spelled `path` (reported upstream).
+    for (const std::filesystem::path& path : {amc, asf})
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    const Clip clip = loadClip(amc.string(), asf.string(), AmcReadOptions{120.0});
+    ASSERT_EQ(clip.motion.frameCount(), 4579);
+    int rotatedBones = 0;
+    for (const Bone& bone : clip.skeleton.bones)
+        rotatedBones += std::any_of(bone.dofs.begin(), bone.dofs.end(), isRotation) ? 1 : 0;
+
+    const FeatureMatrix f = quaternionFeatures(clip, 30.0);
+    EXPECT_EQ(f.dimension(), 4 * rotatedBones);
+    EXPECT_EQ(f.frameCount(), (4579 + 3) / 4); // every 4th row
+    for (int i = 0; i < f.frameCount(); ++i)
+        ASSERT_EQ(f.sourceRows[size_t(i)], 4 * i);
+    for (int i = 0; i < f.frameCount(); ++i)
+        for (int j = 0; j < rotatedBones; ++j) {
+            ASSERT_NEAR(f.values.row(i).segment<4>(4 * j).norm(), 1.0, 1e-9);
+            if (i > 0) {
+                ASSERT_GE(f.values.row(i).segment<4>(4 * j).dot(f.values.row(i - 1).segment<4>(4 * j)), 0.0);
+            }
+        }
+
+    // The root (dofs tx ty tz rx ry rz) of row 400, recomposed independently with Eigen:
+    // M = Rz * Ry * Rx.
+    const std::span<const double> row = clip.motion.frame(400);
+    const double toRadians = M_PI / 180.0;
+    const Eigen::Quaterniond expected = Eigen::AngleAxisd(row[5] * toRadians, Eigen::Vector3d::UnitZ())
+                                        * Eigen::AngleAxisd(row[4] * toRadians, Eigen::Vector3d::UnitY())
+                                        * Eigen::AngleAxisd(row[3] * toRadians, Eigen::Vector3d::UnitX());
+    const Eigen::Vector4d got = f.values.row(100).segment<4>(0).transpose();
+    const Eigen::Vector4d want(expected.w(), expected.x(), expected.y(), expected.z());
+    EXPECT_NEAR(std::abs(got.dot(want)), 1.0, 1e-9);
 }
