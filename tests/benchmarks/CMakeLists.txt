@@ -20,3 +20,5 @@ if(TARGET motioncuts::ui)
   motioncuts_add_benchmark(heatmap_benchmark SOURCES heatmap_benchmark.cpp LIBS motioncuts::ui)
 endif()
 motioncuts_add_benchmark(segment_benchmark SOURCES segment_benchmark.cpp LIBS motioncuts::core_segment)
+motioncuts_add_benchmark(baseline_benchmark SOURCES baseline_benchmark.cpp
+  LIBS motioncuts::core_segment motioncuts::core_features motioncuts::core_io)
