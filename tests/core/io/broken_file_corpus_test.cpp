@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct BrokenCase {
     int line = 0;
     std::string substring;
 };
+
+// Keeps test names readable (gtest would otherwise print the struct's bytes).
+void PrintTo(const BrokenCase& c, std::ostream* os) { *os << c.file; }
 
 std::filesystem::path brokenDir() { return test::testDataDir() / "broken"; }
 
