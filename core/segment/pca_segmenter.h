@@ -36,13 +36,16 @@ struct PcaSegmenterDetails {
 /// i >= s + k - 1 + l; a cut is placed at frame i when d_i > mean + k_sigma * std of the
 /// earlier d values since s, and the whole procedure restarts from i.
 ///
-/// Warm-up: a cut may fire only once at least l earlier d values (and never fewer than 2)
-/// exist since the restart, so the mean/std it is compared with rest on half a second of
-/// data; a behaviour change inside the first k + 2l frames after a start is not detected.
+/// Warm-up: a cut may fire only once at least k earlier d values exist since the restart.
+/// Neighbouring d values share l - 1 of their l frames, so half a second of them is about
+/// one independent sample; with only l values the std is underestimated and noise alone
+/// cut every few seconds. Hence a change inside the first 2k + l frames after a start is
+/// not detected. Even so, on white noise the 3-sigma rule fires about once per 30 s of
+/// steady motion (measured on the synthetic data of the tests).
 class PcaSegmenter {
 public:
     /// `X` is N x D, one row per frame at `fps` (working frames per second). Cuts are 0-based
-    /// row indices; ncutValue is NaN. N < k + l + 2 gives no cuts and a warning; identical
+    /// row indices; ncutValue is NaN. N < 2k + l gives no cuts and a warning; identical
     /// frames give status Degenerate. Throws std::invalid_argument for empty or non-finite
     /// input, fps <= 0, or parameters out of range. A false from `progress` gives Cancelled.
     static Segmentation segment(const Eigen::MatrixXd& X, double fps, const PcaSegmenterParams& params = {},

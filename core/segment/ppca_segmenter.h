@@ -36,6 +36,11 @@ struct PpcaSegmenterDetails {
 /// inverting C. The window grows by Delta (a running scatter matrix, one D x D symmetric
 /// eigendecomposition per step). A cut is placed at e when H(e) > R and the next H is
 /// lower (a peak above R); the procedure then restarts with s = e.
+///
+/// Scale of R: on the training frames the mean squared Mahalanobis distance is exactly D,
+/// so R = 15 only separates anything for D well under 15. On CMU quaternion features
+/// (D = 116) H never drops below ~200, and every local peak of H becomes a cut (about one
+/// per T + a few Delta). R is kept at Barbic's value as specified; raise it for such data.
 class PpcaSegmenter {
 public:
     /// `X` is N x D, one row per frame at `fps`. Cuts are 0-based row indices; ncutValue is
