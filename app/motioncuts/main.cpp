@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// motioncuts [CLIP.amc | PROJECT.mcproj] [--sigma S] [--k K] [--gt FILE]
+//            [--screenshot FILE] [--benchmark-response [--repeat N]]
+
+#include "ui/console_dialogs.h"
+#include "ui/data_paths.h"
+#include "ui/main_window.h"
+#include "ui/parameter_panel.h"
+#include "ui/response_benchmark.h"
+#include "ui/screenshot_runner.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QScreen>
+#include <QTextStream>
+#include <QTimer>
+
+#include <algorithm>
+
+int main(int argc, char* argv[])
+{
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("MotionCuts"));
+    QApplication::setApplicationName(QStringLiteral("MotionCuts"));
+    QApplication::setApplicationVersion(QStringLiteral(MOTIONCUTS_APP_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Segment motion capture into behaviours with normalized cuts."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("AMC clip or .mcproj project to open"), QStringLiteral("[file]"));
+    const QCommandLineOption sigma(QStringLiteral("sigma"), QStringLiteral("Sigma in working frames."), QStringLiteral("S"));
+    const QCommandLineOption k(QStringLiteral("k"), QStringLiteral("Number of segments."), QStringLiteral("K"));
+    const QCommandLineOption groundTruth(QStringLiteral("gt"), QStringLiteral("Ground-truth table or cuts CSV."), QStringLiteral("FILE"));
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QStringLiteral("Render the window to FILE once segmented, then exit."), QStringLiteral("FILE"));
+    const QCommandLineOption benchmark(QStringLiteral("benchmark-response"),
+                                       QStringLiteral("Time sigma change -> cuts on screen, print, exit."));
+    const QCommandLineOption repeat(QStringLiteral("repeat"), QStringLiteral("Benchmark samples (default 10)."), QStringLiteral("N"), QStringLiteral("10"));
+    parser.addOptions({sigma, k, groundTruth, screenshot, benchmark, repeat});
+    parser.process(app);
+
+    const bool unattended = parser.isSet(screenshot) || parser.isSet(benchmark);
+    motioncuts::ConsoleDialogs consoleDialogs;
+    motioncuts::MainWindow::Options options;
+    options.restoreSettings = !unattended;
+    if (unattended)
+        options.dialogs = &consoleDialogs;
+    motioncuts::MainWindow window(options);
+
+    QString file = parser.positionalArguments().value(0);
+    QString truth = parser.value(groundTruth);
+    if (file.isEmpty() && unattended) {
+        // No clip given: the bundled demo, with its ground truth.
+        file = motioncuts::DataPaths::demoClip();
+        if (truth.isEmpty())
+            truth = motioncuts::DataPaths::demoGroundTruth();
+        if (file.isEmpty())
+            QTextStream(stderr) << "motioncuts: the demo clip data/demo.amc was not found\n";
+    }
+
+    motioncuts::SegmentationParams params = window.params();
+    bool ok = true;
+    if (parser.isSet(sigma))
+        params.sigmaFrames = parser.value(sigma).toDouble(&ok);
+    if (ok && parser.isSet(k))
+        params.k = parser.value(k).toInt(&ok);
+    if (!ok) {
+        QTextStream(stderr) << "motioncuts: --sigma and --k need numbers\n";
+        return 2;
+    }
+
+    if (unattended) {
+        const QSize screen = window.screen() ? window.screen()->availableSize() : QSize(1600, 1000);
+        window.resize(std::min(1600, screen.width()), std::min(1000, screen.height()));
+    }
+    motioncuts::ScreenshotRunner* runner = nullptr;
+    if (parser.isSet(screenshot))
+        runner = new motioncuts::ScreenshotRunner(&window, parser.value(screenshot));
+    else if (parser.isSet(benchmark))
+        new motioncuts::ResponseBenchmark(&window, parser.value(repeat).toInt());
+    window.show();
+
+    // Parameters before the clip, so the first run already uses them.
+    window.parameterPanel()->setParams(params);
+    bool opened = false;
+    if (!file.isEmpty())
+        opened = window.openAny(file);
+    if (!truth.isEmpty())
+        window.openGroundTruth(truth);
+    if (!opened && runner)
+        QTimer::singleShot(500, runner, &motioncuts::ScreenshotRunner::captureAndQuit);
+    else if (!opened && parser.isSet(benchmark))
+        return 1;
+    return QApplication::exec();
+}

@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+#include "ui/cut_document.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace motioncuts {
+
+CutDocument::CutDocument(QObject* parent)
+    : QObject(parent)
+{
+    reset(1, 1);
+}
+
+void CutDocument::reset(int firstFrame, int lastFrame)
+{
+    if (lastFrame < firstFrame)
+        throw std::invalid_argument("CutDocument::reset: lastFrame < firstFrame");
+    m_firstFrame = firstFrame;
+    m_lastFrame = lastFrame;
+    m_state = CutState{{}, {0}, {defaultName(0)}};
+    setHandEdited(false);
+    emit changed();
+}
+
+int CutDocument::segmentFirst(int segment) const
+{
+    return segment <= 0 ? m_firstFrame : m_state.cuts[size_t(segment - 1)];
+}
+
+int CutDocument::segmentLast(int segment) const
+{
+    return segment >= int(m_state.cuts.size()) ? m_lastFrame : m_state.cuts[size_t(segment)] - 1;
+}
+
+int CutDocument::segmentAt(int frame) const
+{
+    // upper_bound: a cut frame starts the new segment.
+    return int(std::upper_bound(m_state.cuts.begin(), m_state.cuts.end(), frame) - m_state.cuts.begin());
+}
+
+int CutDocument::segmentLabel(int segment) const
+{
+    return segment >= 0 && segment < int(m_state.labels.size()) ? m_state.labels[size_t(segment)] : 0;
+}
+
+void CutDocument::setHandEdited(bool edited)
+{
+    if (edited == m_handEdited)
+        return;
+    m_handEdited = edited;
+    emit handEditedChanged(edited);
+}
+
+void CutDocument::normalise(CutState& state) const
+{
+    for (size_t i = 0; i < state.cuts.size(); ++i) {
+        const int cut = state.cuts[i];
+        if (cut <= m_firstFrame || cut > m_lastFrame || (i > 0 && cut <= state.cuts[i - 1]))
+            throw std::invalid_argument("CutDocument: cut " + std::to_string(cut) + " is out of order or outside frames "
+                                        + std::to_string(m_firstFrame) + ".." + std::to_string(m_lastFrame));
+    }
+    const int segments = state.segmentCount();
+    state.labels.resize(size_t(segments), state.labels.empty() ? 0 : state.labels.back());
+    while (state.names.size() < segments)
+        state.names.append(defaultName(state.labels[size_t(state.names.size())]));
+    while (state.names.size() > segments)
+        state.names.removeLast();
+}
+
+void CutDocument::setState(CutState state)
+{
+    normalise(state);
+    if (state == m_state)
+        return;
+    m_state = std::move(state);
+    emit changed();
+}
+
+int CutDocument::clampCut(int cutIndex, int frame) const
+{
+    if (cutIndex < 0 || cutIndex >= int(m_state.cuts.size()))
+        throw std::invalid_argument("CutDocument::clampCut: no such cut");
+    const int low = cutIndex == 0 ? m_firstFrame + 1 : m_state.cuts[size_t(cutIndex - 1)] + 1;
+    const int high = cutIndex + 1 == int(m_state.cuts.size()) ? m_lastFrame : m_state.cuts[size_t(cutIndex + 1)] - 1;
+    return std::clamp(frame, low, std::max(low, high));
+}
+
+int CutDocument::moveCut(int cutIndex, int frame)
+{
+    const int target = clampCut(cutIndex, frame);
+    if (m_state.cuts[size_t(cutIndex)] != target) {
+        m_state.cuts[size_t(cutIndex)] = target;
+        emit changed();
+    }
+    return target;
+}
+
+bool CutDocument::canInsertCut(int frame) const
+{
+    return frame > m_firstFrame && frame <= m_lastFrame
+        && !std::binary_search(m_state.cuts.begin(), m_state.cuts.end(), frame);
+}
+
+int CutDocument::insertCut(int frame)
+{
+    if (!canInsertCut(frame))
+        throw std::invalid_argument("CutDocument::insertCut: cannot cut at frame " + std::to_string(frame));
+    const int segment = segmentAt(frame);
+    m_state.cuts.insert(m_state.cuts.begin() + segment, frame);
+    m_state.labels.insert(m_state.labels.begin() + segment, m_state.labels[size_t(segment)]);
+    m_state.names.insert(segment, m_state.names.value(segment));
+    emit changed();
+    return segment;
+}
+
+CutState CutDocument::withoutCut(int cutIndex) const
+{
+    if (cutIndex < 0 || cutIndex >= int(m_state.cuts.size()))
+        throw std::invalid_argument("CutDocument::withoutCut: no such cut");
+    CutState state = m_state;
+    // The merged segment keeps the earlier segment's label and name.
+    state.cuts.erase(state.cuts.begin() + cutIndex);
+    state.labels.erase(state.labels.begin() + cutIndex + 1);
+    state.names.removeAt(cutIndex + 1);
+    return state;
+}
+
+void CutDocument::renameSegment(int segment, const QString& name)
+{
+    if (segment < 0 || segment >= segmentCount())
+        throw std::invalid_argument("CutDocument::renameSegment: no such segment");
+    if (m_state.names[segment] == name)
+        return;
+    m_state.names[segment] = name;
+    emit changed();
+}
+
+QString CutDocument::defaultName(int label)
+{
+    QString letters;
+    int n = std::max(0, label);
+    do {
+        letters.prepend(QChar('A' + n % 26));
+        n = n / 26 - 1;
+    } while (n >= 0);
+    return tr("Motion %1").arg(letters);
+}
+
+} // namespace motioncuts

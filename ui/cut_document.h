@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "ui/cut_state.h"
+
+#include <QObject>
+
+#include <vector>
+
+namespace motioncuts {
+
+/// The cuts the editor shows: the single source of truth that the plot, heatmap, timeline,
+/// skeleton view and segment list are refreshed from (on changed()).
+///
+/// Frames are source frame numbers in [firstFrame, lastFrame]. Editing functions keep the
+/// invariants (cuts strictly increasing, inside (firstFrame, lastFrame], one label and one
+/// name per segment); undo commands call them, views never edit directly.
+class CutDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit CutDocument(QObject* parent = nullptr);
+
+    /// Starts a new clip: one segment covering [firstFrame, lastFrame], not hand edited.
+    void reset(int firstFrame, int lastFrame);
+
+    int firstFrame() const { return m_firstFrame; }
+    int lastFrame() const { return m_lastFrame; }
+    const CutState& state() const { return m_state; }
+    const std::vector<int>& cuts() const { return m_state.cuts; }
+    int segmentCount() const { return m_state.segmentCount(); }
+    int segmentFirst(int segment) const;
+    int segmentLast(int segment) const;
+    /// Segment holding `frame` (clamped to the clip).
+    int segmentAt(int frame) const;
+    QString segmentName(int segment) const { return m_state.names.value(segment); }
+    int segmentLabel(int segment) const;
+
+    /// True once the user changed cuts or names since the last automatic result was applied.
+    bool isHandEdited() const { return m_handEdited; }
+    void setHandEdited(bool edited);
+
+    /// Replaces everything (used by ReplaceCutsCommand and undo). Invalid cuts throw
+    /// std::invalid_argument; labels/names are padded or trimmed to the segment count.
+    void setState(CutState state);
+
+    /// Where a cut may move to: strictly between its neighbours. Returns the clamped frame.
+    int clampCut(int cutIndex, int frame) const;
+    /// Moves cut `cutIndex` to `frame` (clamped); returns the frame it ended at.
+    int moveCut(int cutIndex, int frame);
+    /// True when a cut may be added at `frame` (inside the clip, not on an existing cut).
+    bool canInsertCut(int frame) const;
+    /// Inserts a cut; the new segment copies the split segment's label and name.
+    /// Returns the new cut's index.
+    int insertCut(int frame);
+    /// Builds the state after merging segment `segment` with the next one (removing cut `segment`).
+    CutState withoutCut(int cutIndex) const;
+    void renameSegment(int segment, const QString& name);
+
+    /// Default name of a cluster label: "Motion A", "Motion B" ...
+    static QString defaultName(int label);
+
+signals:
+    /// Any change at all; views re-read the whole state (it is small).
+    void changed();
+    void handEditedChanged(bool edited);
+
+private:
+    void normalise(CutState& state) const;
+
+    int m_firstFrame = 1;
+    int m_lastFrame = 1;
+    CutState m_state;
+    bool m_handEdited = false;
+};
+
+} // namespace motioncuts

@@ -1,0 +1,1115 @@
+// SPDX-License-Identifier: MIT
+#include "ui/main_window.h"
+
+#include "core/engine/result_export.h"
+#include "core/io/clip_loader.h"
+#include "core/io/parse_error.h"
+#include "ui/add_cut_command.h"
+#include "ui/cut_document.h"
+#include "ui/error_dialog.h"
+#include "ui/export_dialog.h"
+#include "ui/ground_truth_panel.h"
+#include "ui/merge_segments_command.h"
+#include "ui/metatypes.h"
+#include "ui/move_cut_command.h"
+#include "ui/msg_heatmap.h"
+#include "ui/parameter_panel.h"
+#include "ui/playback_controller.h"
+#include "ui/project_file.h"
+#include "ui/recent_files.h"
+#include "ui/remove_cut_command.h"
+#include "ui/rename_segment_command.h"
+#include "ui/replace_cuts_command.h"
+#include "ui/segment_exporter.h"
+#include "ui/segment_list_model.h"
+#include "ui/segment_list_view.h"
+#include "ui/segmentation_worker.h"
+#include "ui/similarity_plot.h"
+#include "ui/skeleton_view.h"
+#include "ui/timeline_widget.h"
+#include "ui/user_dialogs.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTableView>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+namespace motioncuts {
+
+namespace {
+
+constexpr int StatusTimeout = 6000;
+
+QString frameTime(int frame, int firstFrame, double fps)
+{
+    const double seconds = (frame - firstFrame) / fps;
+    const int minutes = int(seconds / 60.0);
+    return QStringLiteral("%1:%2").arg(minutes).arg(seconds - minutes * 60.0, 5, 'f', 2, QLatin1Char('0'));
+}
+
+/// Trial name as used by the CMU ground-truth tables: the clip file's stem ("86_01").
+QString trialOf(const QString& clipPath)
+{
+    return QFileInfo(clipPath).completeBaseName();
+}
+
+CutState stateFromResult(const SegmentationResult& result)
+{
+    CutState state;
+    state.cuts = result.cuts;
+    state.labels = result.labels;
+    state.labels.resize(size_t(state.segmentCount()), 0);
+    for (int label : state.labels)
+        state.names.append(CutDocument::defaultName(label));
+    return state;
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : MainWindow(Options{}, parent)
+{
+}
+
+MainWindow::MainWindow(const Options& options, QWidget* parent)
+    : QMainWindow(parent)
+    , m_options(options)
+{
+    registerMetatypes();
+    if (!m_options.dialogs)
+        m_defaultDialogs = std::make_unique<UserDialogs>();
+    m_dialogs = m_options.dialogs ? m_options.dialogs : m_defaultDialogs.get();
+
+    setObjectName(QStringLiteral("MainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/motioncuts/icons/motioncuts.svg")));
+    setAcceptDrops(true);
+    setDockNestingEnabled(true);
+
+    m_worker = new SegmentationWorker(this);
+    m_document = new CutDocument(this);
+    m_undo = new QUndoStack(this);
+    m_playback = new PlaybackController(this);
+    m_exporter = new SegmentExporter(this);
+
+    m_parameters = new ParameterPanel;
+    m_plot = new SimilarityPlot;
+    m_heatmap = new MsgHeatmap;
+    m_skeleton = new SkeletonView;
+    m_timeline = new TimelineWidget;
+    m_segmentModel = new SegmentListModel(m_document, this);
+    m_segmentModel->setRenameHandler([this](int segment, const QString& name) {
+        m_undo->push(new RenameSegmentCommand(m_document, segment, name));
+    });
+    m_segmentList = new SegmentListView(m_segmentModel);
+    m_groundTruth = new GroundTruthPanel;
+
+    buildActions();
+    buildMenus();
+
+    auto* central = new QWidget;
+    auto* centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    centralLayout->addWidget(m_skeleton, 1);
+    centralLayout->addWidget(buildTransport());
+    centralLayout->addWidget(m_timeline);
+    setCentralWidget(central);
+    buildDocks();
+
+    m_progress = new QProgressBar;
+    m_progress->setRange(0, 100);
+    m_progress->setMaximumWidth(160);
+    m_progress->setMaximumHeight(14);
+    m_progress->setTextVisible(false);
+    m_progress->hide();
+    m_jobLabel = new QLabel;
+    statusBar()->addPermanentWidget(m_jobLabel);
+    statusBar()->addPermanentWidget(m_progress);
+
+    connectParts();
+    m_parameters->setParams(SegmentationParams{});
+    if (m_options.restoreSettings)
+        restoreSettings();
+    onDocumentChanged();
+    updateActions();
+    updateWindowTitle();
+    statusBar()->showMessage(tr("Open an AMC clip (Ctrl+O) or drop one on the window."));
+}
+
+MainWindow::~MainWindow()
+{
+    m_worker->cancel();
+    m_worker->waitForIdle();
+}
+
+// ---------------------------------------------------------------------------------------
+// Construction
+
+void MainWindow::buildActions()
+{
+    auto make = [this](const QString& text, const QKeySequence& key, const QString& tip) {
+        auto* action = new QAction(text, this);
+        if (!key.isEmpty())
+            action->setShortcut(key);
+        action->setStatusTip(tip);
+        action->setToolTip(key.isEmpty() ? tip : QStringLiteral("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
+        addAction(action); // shortcuts work even while the menu bar is hidden
+        return action;
+    };
+    m_openAction = make(tr("&Open Clip…"), QKeySequence::Open, tr("Open an Acclaim AMC motion (its ASF is found beside it)"));
+    m_openProjectAction = make(tr("Open &Project…"), QKeySequence(tr("Ctrl+Shift+O")), tr("Open a saved MotionCuts project"));
+    m_saveAction = make(tr("&Save Project"), QKeySequence::Save, tr("Save clip, parameters and edited cuts as a project"));
+    m_saveAsAction = make(tr("Save Project &As…"), QKeySequence::SaveAs, tr("Save the project under a new name"));
+    m_groundTruthAction = make(tr("Load &Ground Truth…"), QKeySequence(tr("Ctrl+G")), tr("Load a human segmentation to score the cuts against"));
+    m_exportAction = make(tr("&Export Segments…"), QKeySequence(tr("Ctrl+E")), tr("Write segments as AMC/BVH and the cut list as CSV/JSON/Audacity labels"));
+    m_quitAction = make(tr("&Quit"), QKeySequence::Quit, tr("Quit MotionCuts"));
+
+    m_undoAction = m_undo->createUndoAction(this, tr("&Undo"));
+    m_undoAction->setShortcut(QKeySequence::Undo);
+    m_redoAction = m_undo->createRedoAction(this, tr("&Redo"));
+    m_redoAction->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+    addAction(m_undoAction);
+    addAction(m_redoAction);
+    m_addCutAction = make(tr("&Add Cut at Playhead"), QKeySequence(tr("C")), tr("Split the segment under the playhead"));
+    m_deleteCutAction = make(tr("&Delete Cut"), QKeySequence::Delete, tr("Remove the cut that starts the current segment"));
+    m_mergeAction = make(tr("&Merge Segments"), QKeySequence(tr("M")), tr("Merge the selected segments (or the current one with the next)"));
+    m_renameAction = make(tr("Re&name Segment"), QKeySequence(tr("F2")), tr("Edit the current segment's label"));
+    m_rerunAction = make(tr("Re-run &Segmentation"), QKeySequence(tr("F5")), tr("Segment again with the current parameters"));
+
+    m_playAction = make(tr("&Play"), QKeySequence(tr("Space")), tr("Play or pause"));
+    m_stepBackAction = make(tr("Step &Back"), QKeySequence(tr("Left")), tr("One frame back"));
+    m_stepForwardAction = make(tr("Step &Forward"), QKeySequence(tr("Right")), tr("One frame forward"));
+    m_previousCutAction = make(tr("P&revious Cut"), QKeySequence(tr("[")), tr("Jump to the previous cut"));
+    m_nextCutAction = make(tr("&Next Cut"), QKeySequence(tr("]")), tr("Jump to the next cut"));
+    m_loopAction = make(tr("&Loop Segment"), QKeySequence(tr("L")), tr("Loop playback inside the current segment"));
+    m_loopAction->setCheckable(true);
+    m_fasterAction = make(tr("Fas&ter"), QKeySequence(tr("Ctrl+Up")), tr("Double the playback speed (up to 4x)"));
+    m_slowerAction = make(tr("Slo&wer"), QKeySequence(tr("Ctrl+Down")), tr("Halve the playback speed (down to 0.25x)"));
+
+    m_logScaleAction = make(tr("&Logarithmic Heatmap"), {}, tr("Show the MSG weights on a log scale"));
+    m_logScaleAction->setCheckable(true);
+    m_followRootAction = make(tr("&Follow Root"), QKeySequence(tr("F")), tr("Keep the camera on the skeleton's root"));
+    m_followRootAction->setCheckable(true);
+    m_followRootAction->setChecked(true);
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(m_openAction);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_recent = new RecentFiles(m_recentMenu, this);
+    file->addAction(m_openProjectAction);
+    file->addSeparator();
+    file->addAction(m_saveAction);
+    file->addAction(m_saveAsAction);
+    file->addSeparator();
+    file->addAction(m_groundTruthAction);
+    file->addAction(m_exportAction);
+    file->addSeparator();
+    file->addAction(m_quitAction);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(m_undoAction);
+    edit->addAction(m_redoAction);
+    edit->addSeparator();
+    edit->addAction(m_addCutAction);
+    edit->addAction(m_deleteCutAction);
+    edit->addAction(m_mergeAction);
+    edit->addAction(m_renameAction);
+    edit->addSeparator();
+    edit->addAction(m_rerunAction);
+
+    QMenu* playback = menuBar()->addMenu(tr("&Playback"));
+    playback->addAction(m_playAction);
+    playback->addAction(m_stepBackAction);
+    playback->addAction(m_stepForwardAction);
+    playback->addAction(m_previousCutAction);
+    playback->addAction(m_nextCutAction);
+    playback->addSeparator();
+    playback->addAction(m_loopAction);
+    playback->addAction(m_fasterAction);
+    playback->addAction(m_slowerAction);
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    m_viewMenu->addAction(m_logScaleAction);
+    m_viewMenu->addAction(m_followRootAction);
+    m_viewMenu->addSeparator();
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts);
+    help->addAction(tr("&About MotionCuts"), this, &MainWindow::showAbout);
+
+    QToolBar* tools = addToolBar(tr("Main"));
+    tools->setObjectName(QStringLiteral("MainToolBar"));
+    tools->setMovable(false);
+    tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    tools->addAction(m_openAction);
+    tools->addAction(m_groundTruthAction);
+    tools->addAction(m_saveAction);
+    tools->addAction(m_exportAction);
+    tools->addSeparator();
+    tools->addAction(m_undoAction);
+    tools->addAction(m_redoAction);
+    tools->addSeparator();
+    tools->addAction(m_addCutAction);
+    tools->addAction(m_mergeAction);
+    tools->addAction(m_deleteCutAction);
+    tools->addSeparator();
+    tools->addAction(m_rerunAction);
+    m_openAction->setIconText(tr("Open"));
+    m_groundTruthAction->setIconText(tr("Ground Truth"));
+    m_saveAction->setIconText(tr("Save"));
+    m_exportAction->setIconText(tr("Export"));
+    m_addCutAction->setIconText(tr("Add Cut"));
+    m_mergeAction->setIconText(tr("Merge"));
+    m_deleteCutAction->setIconText(tr("Delete Cut"));
+    m_rerunAction->setIconText(tr("Re-run"));
+}
+
+void MainWindow::buildDocks()
+{
+    auto dock = [this](const QString& title, const QString& name, QWidget* widget, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name); // saveState() keys the layout by object name
+        d->setWidget(widget);
+        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+        addDockWidget(area, d);
+        m_viewMenu->addAction(d->toggleViewAction());
+        return d;
+    };
+    m_plotDock = dock(tr("Neighbour Similarity"), QStringLiteral("SimilarityDock"), m_plot, Qt::TopDockWidgetArea);
+    m_parametersDock = dock(tr("Parameters"), QStringLiteral("ParametersDock"), m_parameters, Qt::LeftDockWidgetArea);
+    m_groundTruthDock = dock(tr("Ground Truth"), QStringLiteral("GroundTruthDock"), m_groundTruth, Qt::LeftDockWidgetArea);
+    m_heatmapDock = dock(tr("Motion Similarity Graph"), QStringLiteral("HeatmapDock"), m_heatmap, Qt::RightDockWidgetArea);
+    m_segmentsDock = dock(tr("Segments"), QStringLiteral("SegmentsDock"), m_segmentList, Qt::RightDockWidgetArea);
+    splitDockWidget(m_parametersDock, m_groundTruthDock, Qt::Vertical);
+    splitDockWidget(m_heatmapDock, m_segmentsDock, Qt::Vertical);
+    resizeDocks({m_parametersDock, m_heatmapDock}, {330, 440}, Qt::Horizontal);
+    resizeDocks({m_plotDock}, {230}, Qt::Vertical);
+    resizeDocks({m_heatmapDock, m_segmentsDock}, {420, 260}, Qt::Vertical);
+
+    m_segmentList->addToolActions({m_addCutAction, m_mergeAction, m_deleteCutAction, m_renameAction});
+}
+
+QWidget* MainWindow::buildTransport()
+{
+    auto* bar = new QWidget;
+    bar->setAutoFillBackground(true);
+    auto* layout = new QHBoxLayout(bar);
+    layout->setContentsMargins(8, 4, 8, 0);
+    auto button = [layout](QAction* action, const QString& text) {
+        auto* b = new QToolButton;
+        b->setDefaultAction(action);
+        b->setText(text);
+        b->setAutoRaise(true);
+        b->setMinimumWidth(32);
+        layout->addWidget(b);
+        return b;
+    };
+    button(m_previousCutAction, QStringLiteral("⏮"));
+    button(m_stepBackAction, QStringLiteral("◀"));
+    m_playButton = button(m_playAction, QStringLiteral("▶"));
+    button(m_stepForwardAction, QStringLiteral("▶|"));
+    button(m_nextCutAction, QStringLiteral("⏭"));
+    auto* loop = button(m_loopAction, tr("Loop"));
+    loop->setCheckable(true);
+    layout->addSpacing(12);
+    layout->addWidget(new QLabel(tr("Speed:")));
+    m_speed = new QComboBox;
+    for (double s : {0.25, 0.5, 1.0, 2.0, 4.0})
+        m_speed->addItem(QStringLiteral("%1×").arg(s), s);
+    m_speed->setCurrentIndex(2);
+    m_speed->setToolTip(tr("Playback speed relative to the clip's capture rate"));
+    layout->addWidget(m_speed);
+    layout->addStretch(1);
+    m_frameLabel = new QLabel;
+    m_frameLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    m_frameLabel->setFont(mono);
+    layout->addWidget(m_frameLabel);
+    return bar;
+}
+
+void MainWindow::connectParts()
+{
+    // Files.
+    connect(m_openAction, &QAction::triggered, this, &MainWindow::openClipDialog);
+    connect(m_openProjectAction, &QAction::triggered, this, &MainWindow::openProjectDialog);
+    connect(m_saveAction, &QAction::triggered, this, [this] {
+        if (m_projectPath.isEmpty())
+            saveProjectDialog();
+        else
+            saveProject(m_projectPath);
+    });
+    connect(m_saveAsAction, &QAction::triggered, this, &MainWindow::saveProjectDialog);
+    connect(m_groundTruthAction, &QAction::triggered, this, &MainWindow::openGroundTruthDialog);
+    connect(m_exportAction, &QAction::triggered, this, &MainWindow::exportDialog);
+    connect(m_quitAction, &QAction::triggered, this, &QWidget::close);
+    connect(m_recent, &RecentFiles::openRequested, this, [this](const QString& path) {
+        if (!QFileInfo::exists(path)) {
+            showError(tr("File not found"), tr("%1 no longer exists; it was removed from the recent files.").arg(QDir::toNativeSeparators(path)));
+            m_recent->remove(path);
+            return;
+        }
+        openAny(path);
+    });
+
+    // Segmentation.
+    connect(m_parameters, &ParameterPanel::paramsChanged, this, [this] { requestSegmentation(); });
+    connect(m_rerunAction, &QAction::triggered, this, &MainWindow::requestSegmentation);
+    connect(m_worker, &SegmentationWorker::started, this, [this](quint64 jobId) {
+        if (jobId != m_worker->latestJobId())
+            return;
+        m_progress->setValue(0);
+        m_progress->show();
+        m_jobLabel->setText(tr("Segmenting…"));
+    });
+    connect(m_worker, &SegmentationWorker::progress, this, [this](quint64, double fraction) {
+        m_progress->setValue(int(std::lround(fraction * 100.0)));
+    });
+    connect(m_worker, &SegmentationWorker::resultReady, this, &MainWindow::applyOutput);
+    connect(m_worker, &SegmentationWorker::failed, this, [this](quint64 jobId, const QString& message) {
+        m_progress->hide();
+        m_jobLabel->setText(tr("Segmentation failed"));
+        statusBar()->showMessage(message, StatusTimeout * 2);
+        m_parameters->showRunSummary(m_parameters->params(), NAN, 0.0, message);
+        emit segmentationFailed(jobId, message);
+    });
+
+    // Editing.
+    connect(m_document, &CutDocument::changed, this, &MainWindow::onDocumentChanged);
+    connect(m_undo, &QUndoStack::cleanChanged, this, &MainWindow::updateWindowTitle);
+    connect(m_undo, &QUndoStack::indexChanged, this, &MainWindow::updateActions);
+    connect(m_addCutAction, &QAction::triggered, this, &MainWindow::addCutAtPlayhead);
+    connect(m_deleteCutAction, &QAction::triggered, this, &MainWindow::deleteCurrentCut);
+    connect(m_mergeAction, &QAction::triggered, this, &MainWindow::mergeSelected);
+    connect(m_renameAction, &QAction::triggered, this, &MainWindow::renameCurrent);
+    for (QObject* source : {static_cast<QObject*>(m_plot), static_cast<QObject*>(m_timeline)}) {
+        if (auto* plot = qobject_cast<SimilarityPlot*>(source)) {
+            connect(plot, &SimilarityPlot::cutDragStarted, this, &MainWindow::beginCutDrag);
+            connect(plot, &SimilarityPlot::cutDragMoved, this, &MainWindow::dragCut);
+            connect(plot, &SimilarityPlot::cutDragFinished, this, &MainWindow::finishCutDrag);
+            connect(plot, &SimilarityPlot::cutClicked, this, [this](int cut) { m_playback->seek(m_document->cuts()[size_t(cut)]); });
+            connect(plot, &SimilarityPlot::seekRequested, m_playback, &PlaybackController::seek);
+        } else if (auto* timeline = qobject_cast<TimelineWidget*>(source)) {
+            connect(timeline, &TimelineWidget::cutDragStarted, this, &MainWindow::beginCutDrag);
+            connect(timeline, &TimelineWidget::cutDragMoved, this, &MainWindow::dragCut);
+            connect(timeline, &TimelineWidget::cutDragFinished, this, &MainWindow::finishCutDrag);
+            connect(timeline, &TimelineWidget::cutClicked, this, [this](int cut) { m_playback->seek(m_document->cuts()[size_t(cut)]); });
+            connect(timeline, &TimelineWidget::seekRequested, m_playback, &PlaybackController::seek);
+        }
+    }
+    connect(m_heatmap, &MsgHeatmap::seekRequested, m_playback, &PlaybackController::seek);
+    connect(m_heatmap, &MsgHeatmap::hovered, this, [this](int i, int j, double value) {
+        statusBar()->showMessage(tr("W(frame %1, frame %2) = %3").arg(i).arg(j).arg(value, 0, 'g', 4), 3000);
+    });
+    connect(m_segmentList, &SegmentListView::currentSegmentChanged, this, &MainWindow::selectSegment);
+    connect(m_segmentList, &SegmentListView::selectionChanged, this, &MainWindow::updateActions);
+    connect(m_groundTruth, &GroundTruthPanel::evaluationChanged, this, &MainWindow::updateOverlay);
+
+    // Playback.
+    connect(m_playAction, &QAction::triggered, m_playback, &PlaybackController::togglePlay);
+    connect(m_stepBackAction, &QAction::triggered, this, [this] { m_playback->step(-1); });
+    connect(m_stepForwardAction, &QAction::triggered, this, [this] { m_playback->step(1); });
+    connect(m_previousCutAction, &QAction::triggered, this, &MainWindow::seekToPreviousCut);
+    connect(m_nextCutAction, &QAction::triggered, this, &MainWindow::seekToNextCut);
+    connect(m_loopAction, &QAction::toggled, this, &MainWindow::updateLoopRange);
+    connect(m_fasterAction, &QAction::triggered, this, [this] { m_speed->setCurrentIndex(std::min(m_speed->count() - 1, m_speed->currentIndex() + 1)); });
+    connect(m_slowerAction, &QAction::triggered, this, [this] { m_speed->setCurrentIndex(std::max(0, m_speed->currentIndex() - 1)); });
+    connect(m_speed, &QComboBox::currentIndexChanged, this, [this] { m_playback->setSpeed(m_speed->currentData().toDouble()); });
+    connect(m_playback, &PlaybackController::frameChanged, this, &MainWindow::onFrameChanged);
+    connect(m_playback, &PlaybackController::playingChanged, this, [this](bool playing) {
+        m_playAction->setText(playing ? tr("&Pause") : tr("&Play"));
+        m_playButton->setText(playing ? QStringLiteral("❚❚") : QStringLiteral("▶"));
+    });
+    connect(m_logScaleAction, &QAction::toggled, m_heatmap, &MsgHeatmap::setLogScale);
+    connect(m_followRootAction, &QAction::toggled, m_skeleton, &SkeletonView::setFollowRoot);
+
+    // Export.
+    connect(m_exporter, &SegmentExporter::finished, this, [this](const ExportReport& report) {
+        if (report.cancelled)
+            statusBar()->showMessage(tr("Export cancelled after %n file(s).", nullptr, int(report.written.size())), StatusTimeout);
+        else if (report.errors.isEmpty())
+            statusBar()->showMessage(tr("Exported %n file(s).", nullptr, int(report.written.size())), StatusTimeout);
+        if (!report.errors.isEmpty())
+            showError(tr("Export incomplete"),
+                      tr("%n file(s) could not be written; the others were.", nullptr, int(report.errors.size())),
+                      report.errors.join(QLatin1Char('\n')));
+        emit exportFinished(report);
+    });
+}
+
+void MainWindow::restoreSettings()
+{
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    m_groundTruth->setToleranceSeconds(settings.value(QStringLiteral("groundTruth/tolerance"), 1.0).toDouble());
+    m_logScaleAction->setChecked(settings.value(QStringLiteral("view/logScale"), false).toBool());
+}
+
+void MainWindow::saveSettings()
+{
+    if (!m_options.restoreSettings)
+        return;
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("groundTruth/tolerance"), m_groundTruth->toleranceSeconds());
+    settings.setValue(QStringLiteral("view/logScale"), m_logScaleAction->isChecked());
+}
+
+// ---------------------------------------------------------------------------------------
+// Files
+
+bool MainWindow::openAny(const QString& path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("amc"))
+        return openClip(path);
+    if (suffix == QLatin1String("mcproj"))
+        return openProject(path);
+    if (suffix == QLatin1String("csv") || suffix == QLatin1String("txt"))
+        return openGroundTruth(path);
+    showError(tr("Cannot open file"), tr("%1 is not an AMC clip, a MotionCuts project (.mcproj) or a ground-truth table (.csv, .txt).")
+                                           .arg(QFileInfo(path).fileName()));
+    return false;
+}
+
+bool MainWindow::openClip(const QString& amcPath, const QString& asfPath)
+{
+    if (!maybeSave())
+        return false;
+    QString asf = asfPath;
+    if (asf.isEmpty())
+        asf = QString::fromStdString(findAsfFor(amcPath.toStdString()));
+    if (asf.isEmpty()) {
+        asf = m_dialogs->openFileName(this, tr("Skeleton for %1").arg(QFileInfo(amcPath).fileName()), QFileInfo(amcPath).absolutePath(),
+                                      tr("Acclaim skeleton (*.asf *.ASF)"));
+        if (asf.isEmpty()) {
+            statusBar()->showMessage(tr("No skeleton chosen; %1 was not opened.").arg(QFileInfo(amcPath).fileName()), StatusTimeout);
+            return false;
+        }
+    }
+
+    std::shared_ptr<const Clip> clip;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+        clip = std::make_shared<const Clip>(loadClip(amcPath.toStdString(), asf.toStdString()));
+        if (clip->motion.frameCount() < 2)
+            throw ParseError(amcPath.toStdString(), 0, 0, "the clip has fewer than two frames");
+        m_skeleton->setClip(clip); // may throw std::invalid_argument: motion does not fit skeleton
+    } catch (const ParseError& error) {
+        QApplication::restoreOverrideCursor();
+        showError(tr("Cannot open %1").arg(QFileInfo(amcPath).fileName()), ErrorDialog::describe(error), ErrorDialog::details(error));
+        if (m_clip)
+            m_skeleton->setClip(m_clip);
+        return false;
+    } catch (const std::exception& error) {
+        QApplication::restoreOverrideCursor();
+        showError(tr("Cannot open %1").arg(QFileInfo(amcPath).fileName()), QString::fromStdString(error.what()));
+        if (m_clip)
+            m_skeleton->setClip(m_clip);
+        return false;
+    }
+    QApplication::restoreOverrideCursor();
+
+    m_clip = clip;
+    m_clipPath = QFileInfo(amcPath).absoluteFilePath();
+    m_projectPath.clear();
+    m_lastOutput.reset();
+    m_firstResultForClip = true;
+    const Motion& motion = m_clip->motion;
+    const int first = motion.firstFrame;
+    const int last = motion.frameNumber(motion.frameCount() - 1);
+
+    m_worker->setClip(m_clip);
+    m_undo->clear();
+    m_document->reset(first, last);
+    m_playback->setClip(first, last, motion.fps);
+    m_plot->setCurve({}, {});
+    m_plot->setFrameRate(motion.fps);
+    m_heatmap->setGraph(nullptr, {});
+    m_timeline->setFps(motion.fps);
+    m_segmentModel->setFps(motion.fps);
+    m_parameters->setSourceFps(motion.fps);
+    m_groundTruth->setFps(motion.fps);
+    // A ground truth of another trial does not apply to this clip.
+    if (m_groundTruth->hasGroundTruth() && QString::fromStdString(m_groundTruth->groundTruth()->trial) != trialOf(m_clipPath))
+        m_groundTruth->clear();
+    m_recent->add(m_clipPath);
+    updateWindowTitle();
+    onFrameChanged(first);
+    statusBar()->showMessage(tr("Opened %1: %2 frames at %3 fps (%4 s), skeleton %5")
+                                 .arg(QFileInfo(amcPath).fileName())
+                                 .arg(motion.frameCount())
+                                 .arg(motion.fps, 0, 'f', 0)
+                                 .arg(motion.durationSeconds(), 0, 'f', 1)
+                                 .arg(QFileInfo(asf).fileName()),
+                             StatusTimeout);
+    emit clipOpened(m_clipPath);
+    requestSegmentation();
+    return true;
+}
+
+bool MainWindow::openGroundTruth(const QString& path)
+{
+    const QString trial = m_clip ? trialOf(m_clipPath) : QString();
+    try {
+        m_groundTruth->load(path, trial);
+    } catch (const ParseError& error) {
+        showError(tr("Cannot load ground truth"), ErrorDialog::describe(error), ErrorDialog::details(error));
+        return false;
+    } catch (const std::exception& error) {
+        showError(tr("Cannot load ground truth"), QString::fromStdString(error.what()));
+        return false;
+    }
+    m_groundTruthDock->show();
+    m_groundTruthDock->raise();
+    statusBar()->showMessage(tr("Ground truth %1 loaded (%n cut(s)).", nullptr, int(m_groundTruth->groundTruthCuts().size()))
+                                 .arg(QFileInfo(path).fileName()),
+                             StatusTimeout);
+    return true;
+}
+
+bool MainWindow::openProject(const QString& path)
+{
+    ProjectFile project;
+    try {
+        project = ProjectFile::load(path);
+    } catch (const ParseError& error) {
+        showError(tr("Cannot open project"), ErrorDialog::describe(error), ErrorDialog::details(error));
+        return false;
+    }
+    // Parameters first, so the clip's first run already uses them.
+    m_parameters->setParams(project.params);
+    if (!openClip(project.clipPath, project.asfPath))
+        return false;
+    if (!project.groundTruthPath.isEmpty())
+        openGroundTruth(project.groundTruthPath);
+    m_groundTruth->setToleranceSeconds(project.toleranceSeconds);
+    if (!project.cuts.cuts.empty() || !project.cuts.names.isEmpty()) {
+        try {
+            m_document->setState(project.cuts);
+        } catch (const std::invalid_argument& error) {
+            showError(tr("Project cuts ignored"),
+                      tr("The cuts saved in %1 do not fit the clip (%2); the automatic result is shown instead.")
+                          .arg(QFileInfo(path).fileName(), QString::fromStdString(error.what())));
+        }
+        m_document->setHandEdited(project.handEdited);
+        // The saved cuts win over the automatic run started by openClip().
+        m_firstResultForClip = false;
+        m_keepDocumentOnNextResult = true;
+    }
+    m_projectPath = QFileInfo(path).absoluteFilePath();
+    m_undo->clear();
+    m_undo->setClean();
+    m_recent->add(m_projectPath);
+    updateWindowTitle();
+    statusBar()->showMessage(tr("Project %1 opened.").arg(QFileInfo(path).fileName()), StatusTimeout);
+    return true;
+}
+
+bool MainWindow::saveProject(const QString& path)
+{
+    if (!m_clip) {
+        showError(tr("Nothing to save"), tr("Open a clip first."));
+        return false;
+    }
+    ProjectFile project;
+    project.clipPath = m_clipPath;
+    project.asfPath = QString::fromStdString(m_clip->asfPath);
+    project.params = m_parameters->params();
+    project.cuts = m_document->state();
+    project.handEdited = m_document->isHandEdited();
+    project.groundTruthPath = m_groundTruth->path();
+    project.toleranceSeconds = m_groundTruth->toleranceSeconds();
+    try {
+        project.save(path);
+    } catch (const std::exception& error) {
+        showError(tr("Cannot save project"), QString::fromStdString(error.what()));
+        return false;
+    }
+    m_projectPath = QFileInfo(path).absoluteFilePath();
+    m_undo->setClean();
+    m_recent->add(m_projectPath);
+    updateWindowTitle();
+    statusBar()->showMessage(tr("Saved %1.").arg(QFileInfo(path).fileName()), StatusTimeout);
+    return true;
+}
+
+void MainWindow::openClipDialog()
+{
+    const QString dir = m_clipPath.isEmpty() ? QSettings().value(QStringLiteral("files/lastDir")).toString() : QFileInfo(m_clipPath).absolutePath();
+    const QString path = m_dialogs->openFileName(this, tr("Open Clip"), dir, tr("Acclaim motion (*.amc *.AMC);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    QSettings().setValue(QStringLiteral("files/lastDir"), QFileInfo(path).absolutePath());
+    openClip(path);
+}
+
+void MainWindow::openProjectDialog()
+{
+    const QString path = m_dialogs->openFileName(this, tr("Open Project"), QFileInfo(m_projectPath).absolutePath(),
+                                                 tr("MotionCuts project (*.mcproj);;All files (*)"));
+    if (!path.isEmpty())
+        openProject(path);
+}
+
+void MainWindow::openGroundTruthDialog()
+{
+    const QString dir = m_groundTruth->path().isEmpty() ? QFileInfo(m_clipPath).absolutePath() : QFileInfo(m_groundTruth->path()).absolutePath();
+    const QString path = m_dialogs->openFileName(this, tr("Load Ground Truth"), dir,
+                                                 tr("Ground truth (*.csv *.txt);;All files (*)"));
+    if (!path.isEmpty())
+        openGroundTruth(path);
+}
+
+bool MainWindow::saveProjectDialog()
+{
+    const QString suggestion = !m_projectPath.isEmpty() ? m_projectPath
+        : QFileInfo(m_clipPath).absoluteDir().absoluteFilePath(trialOf(m_clipPath) + QStringLiteral(".mcproj"));
+    QString path = m_dialogs->saveFileName(this, tr("Save Project"), suggestion, tr("MotionCuts project (*.mcproj)"));
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".mcproj");
+    return saveProject(path);
+}
+
+bool MainWindow::isModified() const
+{
+    return m_clip && !m_undo->isClean();
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!isModified())
+        return true;
+    switch (m_dialogs->askSaveChanges(this, tr("The cuts of %1 have unsaved changes. Save them as a project?").arg(QFileInfo(m_clipPath).fileName()))) {
+    case UserDialogs::SaveChoice::Save: return m_projectPath.isEmpty() ? saveProjectDialog() : saveProject(m_projectPath);
+    case UserDialogs::SaveChoice::Discard: return true;
+    case UserDialogs::SaveChoice::Cancel: return false;
+    }
+    return false;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    m_playback->pause();
+    m_worker->cancel();
+    saveSettings();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (!event->mimeData()->hasUrls())
+        return;
+    for (const QUrl& url : event->mimeData()->urls()) {
+        const QString suffix = QFileInfo(url.toLocalFile()).suffix().toLower();
+        if (url.isLocalFile() && (suffix == QLatin1String("amc") || suffix == QLatin1String("mcproj") || suffix == QLatin1String("csv") || suffix == QLatin1String("txt"))) {
+            event->acceptProposedAction();
+            return;
+        }
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    // Clips and projects first, so a dropped clip + ground truth pair is matched to the new clip.
+    QStringList paths;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile())
+            paths << url.toLocalFile();
+    std::stable_sort(paths.begin(), paths.end(), [](const QString& a, const QString& b) {
+        auto rank = [](const QString& p) { const QString s = QFileInfo(p).suffix().toLower(); return s == QLatin1String("amc") || s == QLatin1String("mcproj") ? 0 : 1; };
+        return rank(a) < rank(b);
+    });
+    for (const QString& path : paths)
+        openAny(path);
+    event->acceptProposedAction();
+}
+
+// ---------------------------------------------------------------------------------------
+// Segmentation
+
+void MainWindow::setParams(const SegmentationParams& params)
+{
+    m_parameters->setParams(params);
+    requestSegmentation();
+}
+
+SegmentationParams MainWindow::params() const
+{
+    return m_parameters->params();
+}
+
+void MainWindow::requestSegmentation()
+{
+    if (!m_clip)
+        return;
+    const quint64 jobId = m_worker->request(m_parameters->params());
+    m_jobLabel->setText(tr("Segmenting…"));
+    m_progress->setValue(0);
+    m_progress->show();
+    Q_UNUSED(jobId);
+}
+
+void MainWindow::applyOutput(const SegmentationOutput& output)
+{
+    if (output.jobId != m_worker->latestJobId())
+        return; // a newer request exists; never show a stale result
+    m_progress->hide();
+    m_lastOutput = output;
+    const SegmentationResult& result = output.result;
+    m_plot->setCurve(output.neighbourSimilarity, output.workingFrameNumbers);
+    m_heatmap->setGraph(output.graph, output.workingFrameNumbers);
+
+    QString status;
+    if (result.status != SegmentationStatus::Ok)
+        status = tr("Status: %1").arg(QString::fromUtf8(statusName(result.status)));
+    for (const std::string& warning : result.warnings)
+        status += (status.isEmpty() ? QString() : QStringLiteral("\n")) + QString::fromStdString(warning);
+    m_parameters->showRunSummary(result.params, result.ncutValue, result.seconds, status);
+    m_jobLabel->setText(tr("%n segment(s) in %1 ms", nullptr, result.segmentCount()).arg(result.seconds * 1000.0, 0, 'f', 0));
+
+    const CutState automatic = stateFromResult(result);
+    if (m_keepDocumentOnNextResult) {
+        // A project was just opened: its saved cuts stay, the run only refreshes the views.
+        m_keepDocumentOnNextResult = false;
+    } else if (m_firstResultForClip) {
+        m_firstResultForClip = false;
+        m_document->setState(automatic);
+        m_document->setHandEdited(false);
+    } else if (!(automatic.cuts == m_document->cuts() && automatic.labels == m_document->state().labels)) {
+        bool replace = true;
+        if (m_document->isHandEdited())
+            replace = m_dialogs->confirm(this, tr("Replace hand edits?"),
+                                         tr("The new automatic segmentation (%n segment(s)) would replace the cuts you edited by hand. "
+                                            "Replace them? (Undo brings them back.)", nullptr, result.segmentCount()));
+        if (replace)
+            m_undo->push(new ReplaceCutsCommand(m_document, automatic, true,
+                                                tr("Automatic segmentation (σ %1, K %2)").arg(result.params.sigmaFrames, 0, 'f', 0).arg(result.params.k)));
+        else
+            statusBar()->showMessage(tr("Kept your hand-edited cuts; press F5 to apply the automatic result later."), StatusTimeout);
+    }
+    statusBar()->showMessage(tr("Segmented into %n segment(s).", nullptr, result.segmentCount()), StatusTimeout);
+    emit segmentationApplied(output.jobId);
+}
+
+// ---------------------------------------------------------------------------------------
+// Document and views
+
+void MainWindow::onDocumentChanged()
+{
+    m_groundTruth->setCuts(m_document->cuts()); // emits evaluationChanged -> updateOverlay
+    if (m_loopAction->isChecked())
+        updateLoopRange();
+    updateActions();
+}
+
+void MainWindow::updateOverlay()
+{
+    SegmentOverlay overlay;
+    overlay.firstFrame = m_document->firstFrame();
+    overlay.lastFrame = m_document->lastFrame();
+    overlay.cuts = m_document->cuts();
+    overlay.labels = m_document->state().labels;
+    overlay.groundTruthCuts = m_groundTruth->groundTruthCuts();
+    overlay.cutMatched = m_groundTruth->cutMatched();
+    m_currentSegment = std::clamp(m_document->segmentAt(m_playback->frame()), 0, m_document->segmentCount() - 1);
+    overlay.selectedSegment = m_currentSegment;
+    m_overlay = overlay;
+    m_plot->setOverlay(overlay);
+    m_heatmap->setOverlay(overlay);
+    m_skeleton->setOverlay(overlay);
+    m_timeline->setOverlay(overlay);
+    m_segmentList->setCurrentSegment(m_currentSegment);
+}
+
+void MainWindow::onFrameChanged(int frame)
+{
+    m_plot->setPlayhead(frame);
+    m_heatmap->setPlayhead(frame);
+    m_skeleton->setFrame(frame);
+    m_timeline->setPlayhead(frame);
+    if (m_clip) {
+        const Motion& motion = m_clip->motion;
+        m_frameLabel->setText(tr("frame %1 / %2   %3")
+                                  .arg(frame, 5)
+                                  .arg(motion.frameNumber(motion.frameCount() - 1))
+                                  .arg(frameTime(frame, motion.firstFrame, motion.fps)));
+    }
+    const int segment = std::clamp(m_document->segmentAt(frame), 0, m_document->segmentCount() - 1);
+    if (segment != m_currentSegment)
+        updateOverlay(); // the highlight follows the playhead from segment to segment
+}
+
+int MainWindow::currentSegment() const
+{
+    return m_currentSegment;
+}
+
+void MainWindow::selectSegment(int segment)
+{
+    if (segment < 0 || segment >= m_document->segmentCount())
+        return;
+    m_playback->seek(m_document->segmentFirst(segment));
+    if (m_loopAction->isChecked())
+        updateLoopRange();
+}
+
+void MainWindow::updateLoopRange()
+{
+    if (m_loopAction->isChecked()) {
+        const int segment = currentSegment();
+        m_playback->setLoopRange(m_document->segmentFirst(segment), m_document->segmentLast(segment));
+    } else {
+        m_playback->clearLoopRange();
+    }
+}
+
+void MainWindow::seekToPreviousCut()
+{
+    const int frame = m_playback->frame();
+    int target = m_document->firstFrame();
+    for (int cut : m_document->cuts())
+        if (cut < frame)
+            target = cut;
+    m_playback->seek(target);
+}
+
+void MainWindow::seekToNextCut()
+{
+    const int frame = m_playback->frame();
+    for (int cut : m_document->cuts())
+        if (cut > frame) {
+            m_playback->seek(cut);
+            return;
+        }
+    m_playback->seek(m_document->lastFrame());
+}
+
+void MainWindow::addCutAtPlayhead()
+{
+    const int frame = m_playback->frame();
+    if (!m_document->canInsertCut(frame)) {
+        statusBar()->showMessage(tr("There is already a cut at frame %1 (or it is the first frame).").arg(frame), StatusTimeout);
+        return;
+    }
+    m_undo->push(new AddCutCommand(m_document, frame));
+}
+
+void MainWindow::deleteCurrentCut()
+{
+    const int segment = currentSegment();
+    if (segment <= 0) {
+        statusBar()->showMessage(tr("The first segment has no cut before it to delete."), StatusTimeout);
+        return;
+    }
+    m_undo->push(new RemoveCutCommand(m_document, segment - 1));
+}
+
+void MainWindow::mergeSelected()
+{
+    std::vector<int> selected = m_segmentList->selectedSegments();
+    int first = selected.size() >= 2 ? selected.front() : currentSegment();
+    int last = selected.size() >= 2 ? selected.back() : currentSegment() + 1;
+    if (last >= m_document->segmentCount()) {
+        statusBar()->showMessage(tr("Select two or more segments to merge (the last segment has no next one)."), StatusTimeout);
+        return;
+    }
+    m_undo->push(new MergeSegmentsCommand(m_document, first, last));
+}
+
+void MainWindow::renameCurrent()
+{
+    m_segmentsDock->show();
+    m_segmentsDock->raise();
+    QTableView* table = m_segmentList->table();
+    const QModelIndex index = m_segmentModel->index(currentSegment(), SegmentListModel::LabelColumn);
+    table->setCurrentIndex(index);
+    table->edit(index);
+}
+
+void MainWindow::beginCutDrag(int cutIndex)
+{
+    if (cutIndex < 0 || cutIndex >= int(m_document->cuts().size()))
+        return;
+    m_dragCut = cutIndex;
+    m_dragOrigin = m_document->cuts()[size_t(cutIndex)];
+}
+
+void MainWindow::dragCut(int cutIndex, int frame)
+{
+    if (cutIndex != m_dragCut)
+        beginCutDrag(cutIndex);
+    // Live feedback without undo entries; the whole drag becomes one command at the end.
+    m_document->moveCut(cutIndex, frame);
+}
+
+void MainWindow::finishCutDrag(int cutIndex, int oldFrame, int newFrame)
+{
+    if (cutIndex < 0 || cutIndex >= int(m_document->cuts().size()))
+        return;
+    const int origin = cutIndex == m_dragCut ? m_dragOrigin : oldFrame;
+    m_dragCut = -1;
+    m_document->moveCut(cutIndex, origin);
+    const int target = m_document->clampCut(cutIndex, newFrame);
+    if (target != origin)
+        m_undo->push(new MoveCutCommand(m_document, cutIndex, origin, target));
+}
+
+void MainWindow::updateActions()
+{
+    const bool haveClip = m_clip != nullptr;
+    for (QAction* a : {m_saveAction, m_saveAsAction, m_exportAction, m_addCutAction, m_playAction, m_stepBackAction,
+                       m_stepForwardAction, m_previousCutAction, m_nextCutAction, m_loopAction, m_rerunAction, m_renameAction})
+        a->setEnabled(haveClip);
+    m_deleteCutAction->setEnabled(haveClip && currentSegment() > 0);
+    m_mergeAction->setEnabled(haveClip && m_document->segmentCount() > 1);
+}
+
+void MainWindow::updateWindowTitle()
+{
+    const QString name = m_clip ? QFileInfo(m_projectPath.isEmpty() ? m_clipPath : m_projectPath).fileName() : tr("No clip");
+    setWindowTitle(QStringLiteral("%1[*] — MotionCuts").arg(name));
+    setWindowModified(isModified());
+}
+
+// ---------------------------------------------------------------------------------------
+// Export
+
+ExportRequest MainWindow::exportRequest(const QString& folder, bool selectedOnly) const
+{
+    ExportRequest request;
+    request.clip = m_clip;
+    request.folder = folder;
+    request.baseName = trialOf(m_clipPath);
+    for (int s = 0; s < m_document->segmentCount(); ++s)
+        request.segments.push_back({m_document->segmentFirst(s), m_document->segmentLast(s), m_document->segmentName(s).toStdString()});
+    if (selectedOnly)
+        request.selected = m_segmentList->selectedSegments();
+    if (m_clip) {
+        SegmentationResult result = m_lastOutput ? m_lastOutput->result : SegmentationResult{};
+        if (!m_lastOutput)
+            result.params = m_parameters->params();
+        result.cuts = m_document->cuts();
+        result.labels = m_document->state().labels;
+        request.jsonMetadata = describeResult(result, m_clipPath.toStdString(), m_clip->motion.fps);
+        request.jsonMetadata.emplace_back("hand_edited", m_document->isHandEdited() ? "true" : "false");
+    }
+    return request;
+}
+
+bool MainWindow::startExport(ExportRequest request)
+{
+    if (!m_clip || m_exporter->isRunning())
+        return false;
+    QStringList existing;
+    for (const QString& path : SegmentExporter::plannedFiles(request))
+        if (QFileInfo::exists(path))
+            existing << QFileInfo(path).fileName();
+    if (!existing.isEmpty()) {
+        QStringList shown = existing.mid(0, 8);
+        if (existing.size() > shown.size())
+            shown << tr("… and %n more", nullptr, int(existing.size() - shown.size()));
+        if (!m_dialogs->confirm(this, tr("Overwrite files?"),
+                                tr("%n file(s) already exist in %1:\n\n%2\n\nOverwrite them?", nullptr, int(existing.size()))
+                                    .arg(QDir::toNativeSeparators(request.folder), shown.join(QLatin1Char('\n')))))
+            return false;
+        request.overwrite = true;
+    }
+    m_exporter->start(request);
+    statusBar()->showMessage(tr("Exporting to %1…").arg(QDir::toNativeSeparators(request.folder)));
+    return true;
+}
+
+void MainWindow::exportDialog()
+{
+    if (!m_clip)
+        return;
+    QSettings settings;
+    const QString folder = settings.value(QStringLiteral("export/folder"), QFileInfo(m_clipPath).absolutePath()).toString();
+    ExportDialog dialog(folder, m_document->segmentCount(), int(m_segmentList->selectedSegments().size()), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    settings.setValue(QStringLiteral("export/folder"), dialog.folder());
+    ExportRequest request = exportRequest(dialog.folder(), dialog.selectedOnly());
+    request.amc = dialog.amc();
+    request.bvh = dialog.bvh();
+    request.cutsCsv = dialog.cutsCsv();
+    request.cutsJson = dialog.cutsJson();
+    request.audacity = dialog.audacity();
+    if (!startExport(request))
+        return;
+    auto* progress = new QProgressDialog(tr("Exporting segments…"), tr("Cancel"), 0, 0, this);
+    progress->setWindowModality(Qt::WindowModal);
+    progress->setMinimumDuration(300);
+    progress->setAttribute(Qt::WA_DeleteOnClose);
+    connect(m_exporter, &SegmentExporter::progress, progress, [progress](int done, int total) {
+        progress->setMaximum(total);
+        progress->setValue(done);
+    });
+    connect(progress, &QProgressDialog::canceled, m_exporter, &SegmentExporter::cancel);
+    connect(m_exporter, &SegmentExporter::finished, progress, &QProgressDialog::close);
+}
+
+// ---------------------------------------------------------------------------------------
+// Help and messages
+
+void MainWindow::showError(const QString& title, const QString& text, const QString& details)
+{
+    statusBar()->showMessage(text, StatusTimeout * 2);
+    m_dialogs->showError(this, title, text, details);
+}
+
+void MainWindow::showShortcuts()
+{
+    QStringList rows;
+    for (QAction* action : actions())
+        if (!action->shortcut().isEmpty())
+            rows << QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                        .arg(action->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(), action->statusTip().toHtmlEscaped());
+    m_dialogs->showInformation(this, tr("Keyboard Shortcuts"), QStringLiteral("<table cellspacing=4>%1</table>").arg(rows.join(QString())));
+}
+
+void MainWindow::showAbout()
+{
+    m_dialogs->showInformation(this, tr("About MotionCuts"),
+                               tr("<h3>MotionCuts %1</h3><p>Segments motion capture into behaviours with normalized cuts on a "
+                                  "motion similarity graph (Yun, Park &amp; Jung).</p>")
+                                   .arg(QStringLiteral(MOTIONCUTS_VERSION)));
+}
+
+} // namespace motioncuts

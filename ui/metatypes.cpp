@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: MIT
+#include "ui/metatypes.h"
+
+namespace motioncuts {
+
+void registerMetatypes()
+{
+    qRegisterMetaType<SegmentationParams>();
+    qRegisterMetaType<SegmentationResult>();
+    qRegisterMetaType<SegmentationOutput>();
+}
+
+} // namespace motioncuts

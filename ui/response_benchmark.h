@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+#include <vector>
+
+namespace motioncuts {
+
+class MainWindow;
+
+/// `motioncuts --benchmark-response CLIP [--repeat N]`: measures the time from a sigma
+/// change in the parameter panel to the new cuts painted in every view (the editor's hot
+/// path; target < 250 ms on 86_01.amc), prints each sample and the median, then quits.
+class ResponseBenchmark : public QObject {
+    Q_OBJECT
+public:
+    ResponseBenchmark(MainWindow* window, int repeats);
+
+private:
+    void next();
+
+    MainWindow* m_window;
+    int m_repeats;
+    int m_sample = -1; ///< -1: waiting for the first (cold) run
+    qint64 m_startNs = 0;
+    std::vector<double> m_millis;
+};
+
+} // namespace motioncuts
