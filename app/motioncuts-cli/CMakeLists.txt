@@ -7,6 +7,7 @@ add_library(motioncuts_cli_commands STATIC
     export_command.cpp
     segment_command.cpp
     evaluate_command.cpp
+    evaluate_splices_command.cpp
     batch_command.cpp
     bench_command.cpp
     make_demo_command.cpp)

@@ -21,6 +21,7 @@ int runInfo(const std::vector<std::string>& args, std::ostream& out);
 int runExport(const std::vector<std::string>& args, std::ostream& out);
 int runSegment(const std::vector<std::string>& args, std::ostream& out);
 int runEvaluate(const std::vector<std::string>& args, std::ostream& out);
+int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out);
 int runBatch(const std::vector<std::string>& args, std::ostream& out);
 int runBench(const std::vector<std::string>& args, std::ostream& out);
 int runMakeDemo(const std::vector<std::string>& args, std::ostream& out);

@@ -20,6 +20,7 @@ commands:
   segment CLIP.amc [--sigma S] [--k K] [--method spectral|exact|pca|ppca|gmm] [--auto]
           [--features NAME] [--window S] [--fps F] [--asf FILE] --out cuts.csv|cuts.json
   evaluate --gt FILE [--trial 86_01] [--sweep-sigma] CLIP.amc...
+  evaluate-splices [--seed S] [--count N] [--clips-per-splice M|A-B] [--window S,...] [--sweep] DIR...
   batch DIR --out DIR [--jobs N]
   bench [CLIP.amc]
   make-demo --out DIR
@@ -38,7 +39,7 @@ int main(int argc, char** argv)
         return args.empty() ? ExitUsage : ExitOk;
     }
     const std::map<std::string, int (*)(const std::vector<std::string>&, std::ostream&)> commands = {
-        {"info", runInfo},         {"export", runExport}, {"segment", runSegment}, {"evaluate", runEvaluate},
+        {"info", runInfo},         {"export", runExport}, {"segment", runSegment}, {"evaluate", runEvaluate}, {"evaluate-splices", runEvaluateSplices},
         {"batch", runBatch},       {"bench", runBench},   {"make-demo", runMakeDemo},
     };
     const auto command = commands.find(args[0]);

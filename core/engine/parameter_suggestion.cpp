@@ -13,38 +13,38 @@ namespace motioncuts {
 
 namespace {
 
-/// A pair of neighbouring segments counts as different behaviours when their mean
-/// features are this many pooled within-segment standard deviations apart. Dimensionless,
-/// so it does not depend on the frame rate or the clip; calibrated on splices of CMU
-/// subjects other than 86 (see tests/core/engine and the README).
-constexpr double kSeparationThreshold = 1.0;
+/// Per-segment means and mean squared distances to them.
+struct SegmentStats {
+    std::vector<Eigen::RowVectorXd> means;
+    std::vector<double> variances;
+    double withinSum = 0.0; ///< sum over frames of squared distance to their segment's mean
+};
 
-/// Candidate sigmas, in seconds: from short gestures to long locomotion.
-constexpr double kSigmaSeconds[] = {2.0, 3.0, 5.0, 8.0, 12.0};
-
-/// Upper bound on the K searched: more behaviours than this in one take is not a take.
-constexpr int kMaxK = 20;
-
-/// Least separation between neighbouring segments of the cut list, in pooled standard
-/// deviations: min over k of ||mean_k - mean_k+1|| / sqrt((var_k + var_k+1) / 2), where
-/// var is the mean squared distance of a segment's frames to its mean.
-double leastSeparation(const Eigen::MatrixXd& x, const std::vector<int>& cuts)
+SegmentStats segmentStats(const Eigen::MatrixXd& x, const std::vector<int>& cuts)
 {
     std::vector<int> bounds{0};
     bounds.insert(bounds.end(), cuts.begin(), cuts.end());
     bounds.push_back(int(x.rows()));
-    std::vector<Eigen::RowVectorXd> means;
-    std::vector<double> variances;
+    SegmentStats stats;
     for (size_t s = 0; s + 1 < bounds.size(); ++s) {
         const auto block = x.middleRows(bounds[s], bounds[s + 1] - bounds[s]);
         const Eigen::RowVectorXd mean = block.colwise().mean();
-        means.push_back(mean);
-        variances.push_back((block.rowwise() - mean).rowwise().squaredNorm().mean());
+        const double sum = (block.rowwise() - mean).rowwise().squaredNorm().sum();
+        stats.means.push_back(mean);
+        stats.variances.push_back(sum / double(block.rows()));
+        stats.withinSum += sum;
     }
+    return stats;
+}
+
+/// Least separation between neighbouring segments, in pooled standard deviations:
+/// min over k of ||mean_k - mean_k+1|| / sqrt((var_k + var_k+1) / 2).
+double leastSeparation(const SegmentStats& stats)
+{
     double least = std::numeric_limits<double>::infinity();
-    for (size_t s = 0; s + 1 < means.size(); ++s) {
-        const double pooled = std::sqrt(std::max(1e-12, 0.5 * (variances[s] + variances[s + 1])));
-        least = std::min(least, (means[s] - means[s + 1]).norm() / pooled);
+    for (size_t s = 0; s + 1 < stats.means.size(); ++s) {
+        const double pooled = std::sqrt(std::max(1e-12, 0.5 * (stats.variances[s] + stats.variances[s + 1])));
+        least = std::min(least, (stats.means[s] - stats.means[s + 1]).norm() / pooled);
     }
     return least;
 }
@@ -54,28 +54,58 @@ struct KChoice {
     std::vector<int> cuts;
     std::vector<double> ncut;
     std::vector<double> separation;
+    std::vector<double> unexplained;
 };
 
-KChoice chooseK(SegmentationEngine& engine, const SegmentationParams& params, const ProgressCallback& progress)
+KChoice chooseK(SegmentationEngine& engine, const SegmentationParams& params, const SuggestionOptions& options,
+                const ProgressCallback& progress)
 {
     const auto features = engine.features(params);
     const auto W = engine.graph(params);
     const int n = features->frameCount();
     const int minFrames = std::max(1, int(std::lround(params.minSegmentSeconds * features->fps)));
-    const int maxK = std::max(1, std::min(kMaxK, n / minFrames));
+    const int maxK = std::max(1, std::min(options.maxK, n / minFrames));
     ExactNcutParams solver;
     solver.minSegmentFrames = minFrames;
+    const ExactNcutSolution solution = ExactNcut::solve(*W, maxK, solver, progress);
+    if (solution.segmentation.status == SegmentationStatus::Cancelled)
+        throw OperationCancelled{};
+
     KChoice choice;
+    double total = 0.0;
+    double bestScore = std::numeric_limits<double>::infinity();
     for (int k = 1; k <= maxK; ++k) {
-        if (!reportProgress(progress, double(k) / maxK))
-            throw OperationCancelled{};
-        const Segmentation s = ExactNcut::segment(*W, k, solver);
-        choice.ncut.push_back(s.ncutValue);
-        const double separation = k == 1 ? std::numeric_limits<double>::infinity() : leastSeparation(features->values, s.cuts);
+        const double ncut = solution.optimalNcutPerK[size_t(k - 1)];
+        choice.ncut.push_back(ncut);
+        if (!std::isfinite(ncut)) {
+            choice.separation.push_back(0.0);
+            choice.unexplained.push_back(1.0);
+            continue;
+        }
+        const std::vector<int>& cuts = solution.cutsPerK[size_t(k - 1)];
+        const SegmentStats stats = segmentStats(features->values, cuts);
+        if (k == 1)
+            total = std::max(1e-300, stats.withinSum);
+        const double separation = k == 1 ? std::numeric_limits<double>::infinity() : leastSeparation(stats);
+        const double unexplained = stats.withinSum / total;
         choice.separation.push_back(separation);
-        if (separation >= kSeparationThreshold) {
+        choice.unexplained.push_back(unexplained);
+        bool take = false;
+        switch (options.kRule) {
+        case KRule::Separation:
+            take = separation >= options.kThreshold;
+            break;
+        case KRule::Penalised: {
+            const double score = unexplained + options.kThreshold * (k - 1);
+            take = score < bestScore - 1e-12;
+            if (take)
+                bestScore = score;
+            break;
+        }
+        }
+        if (take) {
             choice.k = k;
-            choice.cuts = s.cuts;
+            choice.cuts = cuts;
         }
     }
     return choice;
@@ -99,10 +129,21 @@ double agreement(const std::vector<int>& a, const std::vector<int>& b, int toler
     return double(matched(a, b) + matched(b, a)) / double(a.size() + b.size());
 }
 
+const char* ruleText(KRule rule)
+{
+    switch (rule) {
+    case KRule::Separation:
+        return "largest K whose neighbouring segments are >= this many pooled SD apart";
+    case KRule::Penalised:
+        return "min unexplained variance + this per extra segment";
+    }
+    return "?";
+}
+
 } // namespace
 
 ParameterSuggestion suggestParameters(SegmentationEngine& engine, const SegmentationParams& params,
-                                      const ProgressCallback& progress)
+                                      const ProgressCallback& progress, const SuggestionOptions& options)
 {
     const auto features = engine.features(params);
     const double fps = features->fps;
@@ -110,9 +151,11 @@ ParameterSuggestion suggestParameters(SegmentationEngine& engine, const Segmenta
 
     std::vector<double> sigmas;
     if (params.autoSigma) {
+        if (options.sigmaSeconds.empty())
+            throw std::invalid_argument("automatic sigma needs at least one candidate");
         const double duration = features->frameCount() / fps;
-        for (double s : kSigmaSeconds)
-            if (s <= std::max(kSigmaSeconds[0], duration / 2.0))
+        for (double s : options.sigmaSeconds)
+            if (s <= std::max(options.sigmaSeconds.front(), duration / 2.0))
                 sigmas.push_back(s * fps);
     } else {
         sigmas.push_back(params.sigmaFrames);
@@ -123,8 +166,9 @@ ParameterSuggestion suggestParameters(SegmentationEngine& engine, const Segmenta
         SegmentationParams p = params;
         p.sigmaFrames = sigmas[i];
         const double from = double(i) / sigmas.size(), to = double(i + 1) / sigmas.size();
+        const ProgressCallback part = [&](double f) { return reportProgress(progress, from + (to - from) * f); };
         if (params.autoK) {
-            choices.push_back(chooseK(engine, p, [&](double f) { return reportProgress(progress, from + (to - from) * f); }));
+            choices.push_back(chooseK(engine, p, options, part));
         } else {
             KChoice fixed;
             fixed.k = params.k;
@@ -158,9 +202,14 @@ ParameterSuggestion suggestParameters(SegmentationEngine& engine, const Segmenta
     suggestion.k = choices[best].k;
     suggestion.ncutPerK = choices[best].ncut;
     suggestion.separationPerK = choices[best].separation;
+    suggestion.unexplainedPerK = choices[best].unexplained;
     std::ostringstream why;
-    why << "sigma " << sigmas[best] / fps << " s (stability " << bestScore << "), K " << suggestion.k
-        << " (largest K whose neighbouring segments are >= " << kSeparationThreshold << " pooled SD apart)";
+    why << "sigma " << sigmas[best] / fps << " s";
+    if (sigmas.size() > 1)
+        why << " (stability " << bestScore << ")";
+    why << ", K " << suggestion.k;
+    if (params.autoK)
+        why << " (" << ruleText(options.kRule) << ": " << options.kThreshold << ")";
     suggestion.rationale = why.str();
     return suggestion;
 }

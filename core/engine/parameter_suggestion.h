@@ -16,19 +16,38 @@ struct ParameterSuggestion {
     double sigmaFrames = 0.0;          ///< working frames
     int k = 1;
     std::vector<double> ncutPerK;      ///< optimal contiguous Ncut for K = 1..maxK (index K-1)
-    std::vector<double> separationPerK; ///< least separation between adjacent segments for each K
+    std::vector<double> separationPerK; ///< least separation between adjacent segments for each K (pooled SDs)
+    std::vector<double> unexplainedPerK; ///< within-segment feature variance / total variance, for each K
     std::string rationale;             ///< one line for logs and the UI
+};
+
+/// How K is chosen from the optimal contiguous segmentations for K = 1..maxK.
+enum class KRule {
+    /// The largest K whose neighbouring segments are all >= threshold pooled within-segment
+    /// standard deviations apart (means of the features).
+    Separation,
+    /// The K minimising U(K) + threshold * (K - 1), U(K) the fraction of feature variance left
+    /// within segments (a piecewise-constant fit): a fixed price per extra segment.
+    Penalised,
+};
+
+/// The knobs of suggestParameters(); the defaults are the configuration chosen on splices
+/// of CMU subjects 02, 10, 16, 64 and 124 (motioncuts-cli evaluate-splices).
+struct SuggestionOptions {
+    KRule kRule = KRule::Separation;
+    double kThreshold = 1.0;  ///< Separation: pooled SDs; Penalised: price per segment (dimensionless)
+    /// Candidate sigmas, seconds. One candidate: sigma is fixed to it. Several: the one whose
+    /// segmentation is most stable when sigma moves to a neighbouring candidate.
+    std::vector<double> sigmaSeconds = {2.0, 3.0, 5.0, 8.0, 12.0};
+    int maxK = 20;            ///< largest K searched
 };
 
 /// Proposes sigma and K for `params` (its method, features and rate are kept).
 ///
-/// K: the largest K whose optimal contiguous segmentation has every pair of neighbouring
-/// segments clearly different, i.e. the frame similarity across their boundary region is
-/// well below the similarity within each of them (see separation()). Ncut alone cannot pick
-/// K: its optimum grows smoothly with K.
-/// sigma: the candidate (2 to 12 s) whose automatic segmentation is most stable when sigma
-/// moves to its neighbours.
+/// K (when params.autoK): options.kRule on the optimal contiguous segmentations of every
+/// K <= maxK (one ExactNcut::solve). Ncut alone cannot pick K: its optimum grows smoothly
+/// with K. sigma (when params.autoSigma): see SuggestionOptions::sigmaSeconds.
 ParameterSuggestion suggestParameters(SegmentationEngine& engine, const SegmentationParams& params,
-                                      const ProgressCallback& progress = {});
+                                      const ProgressCallback& progress = {}, const SuggestionOptions& options = {});
 
 } // namespace motioncuts

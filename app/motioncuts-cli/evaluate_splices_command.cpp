@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: MIT
+// `evaluate-splices`: segmentation quality on seeded random splices of one subject's clips
+// (known cuts at the junctions), so that settings are chosen on data other than subject 86.
+#include "arguments.h"
+#include "command.h"
+
+#include "core/engine/parameter_suggestion.h"
+#include "core/engine/segmentation_engine.h"
+#include "core/eval/cut_evaluation.h"
+#include "core/eval/splice_builder.h"
+#include "core/io/clip_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <ostream>
+#include <random>
+#include <sstream>
+
+namespace motioncuts::cli {
+
+namespace {
+
+struct Score {
+    std::vector<double> f1;
+    std::vector<int> kError; ///< chosen K - true K (automatic K rows only)
+};
+
+double mean(const std::vector<double>& v) { return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return NAN;
+    std::sort(v.begin(), v.end());
+    const size_t h = v.size() / 2;
+    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+std::vector<double> numberList(const std::string& text)
+{
+    std::vector<double> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+        try {
+            out.push_back(std::stod(item));
+        } catch (const std::exception&) {
+            throw UsageError{"not a number list: " + text};
+        }
+    return out;
+}
+
+/// The rows printed, in order of first appearance.
+class Table {
+public:
+    Score& operator[](const std::string& name)
+    {
+        if (!m_scores.count(name))
+            m_order.push_back(name);
+        return m_scores[name];
+    }
+    void print(std::ostream& out, const std::string& title) const
+    {
+        out << "-- " << title << '\n';
+        out << "  setting                                                 n  meanF1  medF1  |dK|  dK<0  dK>0\n";
+        for (const std::string& name : m_order) {
+            const Score& s = m_scores.at(name);
+            char line[256];
+            if (s.kError.empty()) {
+                std::snprintf(line, sizeof line, "  %-54s %3zu  %6.1f %6.1f\n", name.c_str(), s.f1.size(), mean(s.f1), median(s.f1));
+            } else {
+                double abs = 0.0;
+                int under = 0, over = 0;
+                for (int e : s.kError) {
+                    abs += std::abs(e);
+                    under += e < 0;
+                    over += e > 0;
+                }
+                std::snprintf(line, sizeof line, "  %-54s %3zu  %6.1f %6.1f %5.2f %5d %5d\n", name.c_str(), s.f1.size(),
+                              mean(s.f1), median(s.f1), abs / double(s.kError.size()), under, over);
+            }
+            out << line;
+        }
+    }
+    void merge(const Table& other)
+    {
+        for (const std::string& name : other.m_order) {
+            Score& s = (*this)[name];
+            const Score& o = other.m_scores.at(name);
+            s.f1.insert(s.f1.end(), o.f1.begin(), o.f1.end());
+            s.kError.insert(s.kError.end(), o.kError.begin(), o.kError.end());
+        }
+    }
+
+private:
+    std::vector<std::string> m_order;
+    std::map<std::string, Score> m_scores;
+};
+
+std::string fixed(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+} // namespace
+
+int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
+{
+    const Arguments a(args,
+                      {"seed", "count", "clips-per-splice", "max-frames", "fade", "window", "min-segment", "sigma-seconds",
+                       "k-rule", "k-threshold", "auto-sigmas"},
+                      {"sweep", "no-baselines", "verbose"});
+    if (a.positionals().empty())
+        throw UsageError{"evaluate-splices needs at least one subject folder (one ASF and its AMC clips)"};
+    const unsigned seed = unsigned(a.integer("seed", 1));
+    const int count = a.integer("count", 10);
+    int minParts = 4, maxParts = 4;
+    if (const auto parts = a.value("clips-per-splice")) {
+        const auto dash = parts->find('-');
+        try {
+            minParts = std::stoi(parts->substr(0, dash));
+            maxParts = dash == std::string::npos ? minParts : std::stoi(parts->substr(dash + 1));
+        } catch (const std::exception&) {
+            throw UsageError{"--clips-per-splice takes M or A-B"};
+        }
+    }
+    if (count < 1 || minParts < 2 || maxParts < minParts)
+        throw UsageError{"need --count >= 1 and --clips-per-splice >= 2"};
+    const int maxFrames = a.integer("max-frames", 1000);
+    SpliceOptions spliceOptions;
+    spliceOptions.crossFadeSeconds = a.number("fade", spliceOptions.crossFadeSeconds);
+
+    SegmentationParams base;
+    base.minSegmentSeconds = a.number("min-segment", base.minSegmentSeconds);
+    std::vector<double> windows = a.has("window") ? numberList(*a.value("window")) : std::vector<double>{base.featureWindowSeconds};
+    const std::vector<double> fixedSigmas = a.has("sigma-seconds") ? numberList(*a.value("sigma-seconds")) : std::vector<double>{5.0, 15.0};
+
+    // Automatic-K variants: the default, or (--sweep) a grid over both rules.
+    struct AutoVariant {
+        std::string name;
+        SuggestionOptions options;
+    };
+    SuggestionOptions chosen;
+    if (const auto rule = a.value("k-rule")) {
+        if (*rule == "separation")
+            chosen.kRule = KRule::Separation;
+        else if (*rule == "penalised")
+            chosen.kRule = KRule::Penalised;
+        else
+            throw UsageError{"--k-rule is separation or penalised"};
+    }
+    chosen.kThreshold = a.number("k-threshold", chosen.kThreshold);
+    if (a.has("auto-sigmas"))
+        chosen.sigmaSeconds = numberList(*a.value("auto-sigmas"));
+    std::vector<AutoVariant> autos{{"auto (as configured)", chosen}};
+    if (a.has("sweep")) {
+        for (double t : {0.5, 0.75, 1.0, 1.5, 2.0, 3.0}) {
+            SuggestionOptions o = chosen;
+            o.kRule = KRule::Separation;
+            o.kThreshold = t;
+            autos.push_back({"auto separation >= " + fixed(t), o});
+        }
+        for (double t : {0.01, 0.02, 0.03, 0.05, 0.08, 0.12}) {
+            SuggestionOptions o = chosen;
+            o.kRule = KRule::Penalised;
+            o.kThreshold = t;
+            autos.push_back({"auto penalised " + fixed(t), o});
+        }
+    }
+
+    Table all;
+    for (size_t dirIndex = 0; dirIndex < a.positionals().size(); ++dirIndex) {
+        const std::filesystem::path dir = a.positionals()[dirIndex];
+        std::vector<std::filesystem::path> amcs;
+        for (const auto& entry : std::filesystem::directory_iterator(dir))
+            if (entry.path().extension() == ".amc")
+                amcs.push_back(entry.path());
+        std::sort(amcs.begin(), amcs.end());
+        std::vector<Clip> clips;
+        for (const auto& path : amcs) {
+            Clip clip = loadClip(path.string());
+            if (clip.motion.frameCount() <= maxFrames)
+                clips.push_back(std::move(clip));
+        }
+        out << "== " << dir.string() << ": " << clips.size() << " clips of <= " << maxFrames << " frames\n";
+        if (int(clips.size()) < minParts) {
+            out << "   skipped: fewer clips than --clips-per-splice\n";
+            continue;
+        }
+        std::seed_seq seq{seed, unsigned(dirIndex)};
+        std::mt19937 rng(seq);
+        Table table;
+        for (int splice = 0; splice < count; ++splice) {
+            const int parts = std::uniform_int_distribution<int>(minParts, std::min(maxParts, int(clips.size())))(rng);
+            std::vector<size_t> order(clips.size());
+            std::iota(order.begin(), order.end(), size_t(0));
+            std::shuffle(order.begin(), order.end(), rng);
+            std::vector<Clip> chosenClips;
+            for (int p = 0; p < parts; ++p)
+                chosenClips.push_back(clips[order[size_t(p)]]);
+            const Splice s = SpliceBuilder::build(chosenClips, spliceOptions);
+            const GroundTruth truth = s.groundTruth();
+            const int trueK = int(truth.segments.size());
+            auto clip = std::make_shared<const Clip>(s.clip);
+            SegmentationEngine engine(clip);
+            EvaluationOptions evalOptions;
+            evalOptions.fps = clip->motion.fps;
+            auto f1 = [&](const std::vector<int>& cuts) { return evaluateCuts(cuts, truth, evalOptions).f1; };
+            if (a.has("verbose"))
+                out << "   " << truth.trial << " (" << clip->motion.frameCount() << " frames, K " << trueK << ")\n";
+
+            if (!a.has("no-baselines")) {
+                for (double sigma : fixedSigmas) {
+                    SegmentationParams p = base;
+                    p.method = Method::Spectral;
+                    p.featureSet = FeatureSet::RootDistances;
+                    p.sigmaFrames = sigma * p.workingFps;
+                    p.k = trueK;
+                    table["spectral (paper) root distances, sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(engine.run(p).cuts));
+                }
+            }
+            for (double window : windows) {
+                const std::string w = "window " + fixed(window) + " s: ";
+                SegmentationParams p = base;
+                p.featureWindowSeconds = window;
+                if (!a.has("no-baselines"))
+                    for (double sigma : fixedSigmas) {
+                        SegmentationParams q = p;
+                        q.sigmaFrames = sigma * q.workingFps;
+                        q.k = trueK;
+                        table[w + "exact, sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(engine.run(q).cuts));
+                    }
+                for (const AutoVariant& variant : autos) {
+                    SegmentationParams q = p;
+                    q.autoSigma = q.autoK = true;
+                    const ParameterSuggestion suggestion = suggestParameters(engine, q, {}, variant.options);
+                    q.autoSigma = q.autoK = false;
+                    q.sigmaFrames = suggestion.sigmaFrames;
+                    q.k = suggestion.k;
+                    Score& score = table[w + variant.name];
+                    score.f1.push_back(f1(engine.run(q).cuts));
+                    score.kError.push_back(suggestion.k - trueK);
+                    if (a.has("verbose") && &variant == &autos.front())
+                        out << "     " << w << suggestion.rationale << '\n';
+                }
+            }
+        }
+        table.print(out, dir.filename().string() + ": " + std::to_string(count) + " splices of " + std::to_string(minParts)
+                             + (maxParts > minParts ? "-" + std::to_string(maxParts) : std::string()) + " clips, F1 at 1 s");
+        all.merge(table);
+    }
+    if (a.positionals().size() > 1)
+        all.print(out, "all subjects");
+    return ExitOk;
+}
+
+} // namespace motioncuts::cli
