@@ -37,8 +37,9 @@ TEST(SpectralNcut, LanczosEigenpairsHaveSmallResiduals)
     for (int c = 0; c < 4; ++c) {
         EXPECT_NEAR(e.eigenvectors.col(c).norm(), 1.0, 1e-9);
         EXPECT_LT(residual(w, e.eigenvectors.col(c), e.eigenvalues[c]), 1e-6) << c;
-        if (c > 0)
+        if (c > 0) {
             EXPECT_LE(e.eigenvalues[c], e.eigenvalues[c - 1] + 1e-12);
+        }
     }
 }
 
@@ -103,8 +104,9 @@ TEST(SpectralNcut, SegmentsAreContiguousAndRespectTheMinimumLength)
             EXPECT_NE(s.labels[i], s.labels[i + 1]); // runs of equal label are one segment
             previous = s.cuts[i];
         }
-        if (!s.cuts.empty())
+        if (!s.cuts.empty()) {
             EXPECT_GE(400 - previous, 25);
+        }
     }
 }
 
