@@ -235,7 +235,17 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
                         SegmentationParams q = p;
                         q.sigmaFrames = sigma * q.workingFps;
                         q.k = trueK;
-                        table[w + "exact, sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(engine.run(q).cuts));
+                        const std::vector<int> cuts = engine.run(q).cuts;
+                        table[w + "exact, sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(cuts));
+                        if (a.has("verbose")) {
+                            out << "     " << w << "sigma " << sigma << " s K=truth cuts:";
+                            for (int c : cuts)
+                                out << ' ' << c;
+                            out << " (true:";
+                            for (int c : s.cutFrames)
+                                out << ' ' << c;
+                            out << ")\n";
+                        }
                     }
                 for (const AutoVariant& variant : autos) {
                     SegmentationParams q = p;
