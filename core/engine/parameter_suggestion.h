@@ -34,8 +34,10 @@ enum class KRule {
 /// The knobs of suggestParameters(); the defaults are the configuration chosen on splices
 /// of CMU subjects 02, 10, 16, 64 and 124 (motioncuts-cli evaluate-splices).
 struct SuggestionOptions {
-    KRule kRule = KRule::Separation;
-    double kThreshold = 1.0;  ///< Separation: pooled SDs; Penalised: price per segment (dimensionless)
+    KRule kRule = KRule::Penalised;
+    /// Separation: pooled SDs; Penalised: price per extra segment (dimensionless). 0.05 had the
+    /// best mean F1 on 200 splices (window 2 s); Separation at any threshold was worse.
+    double kThreshold = 0.05;
     /// Candidate sigmas, seconds. One candidate: sigma is fixed to it. Several: the one whose
     /// segmentation is most stable when sigma moves to a neighbouring candidate.
     std::vector<double> sigmaSeconds = {2.0, 3.0, 5.0, 8.0, 12.0};

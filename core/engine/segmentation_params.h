@@ -17,7 +17,7 @@ struct SegmentationParams {
     bool autoSigma = false;          ///< choose sigma from the data (sigmaFrames ignored)
     bool autoK = false;              ///< choose K from the data (k ignored)
     double minSegmentSeconds = 1.0;  ///< shortest segment the ncut solvers may report
-    double featureWindowSeconds = 0.5; ///< FeatureSet::Windowed: width of the mean/spread window
+    double featureWindowSeconds = 2.0; ///< FeatureSet::Windowed: width of the mean/spread window (chosen on CMU splices, evaluate-splices)
 
     double sigmaSeconds() const { return sigmaFrames / workingFps; }
     bool operator==(const SegmentationParams&) const = default;
