@@ -85,34 +85,39 @@ TEST(ExactNcut, MaximumSegmentLengthSolvesTheRestrictedProblemExactly)
     }
 }
 
-// Reference DP with no pruning and no band tricks: each segment's cut from its definition.
-double referenceOptimum(const BandedMatrix& w, int k, int minLen)
+// Reference DP with no pruning and no band tricks: each segment's cut is its volume minus
+// its within weight, grown one frame at a time from the definition.
+std::vector<double> referenceOptima(const BandedMatrix& w, int maxK, int minLen)
 {
     const int n = w.size();
+    const std::vector<double> degree = w.rowSums();
     std::vector<std::vector<double>> cost(std::size_t(n) + 1, std::vector<double>(std::size_t(n) + 1, kInf));
     for (int s = 0; s < n; ++s) {
-        for (int e = s + minLen; e <= n; ++e) {
-            double vol = 0.0, within = 0.0;
-            for (int i = s; i < e; ++i)
-                for (int j = std::max(0, i - w.bandwidth()); j <= std::min(n - 1, i + w.bandwidth()); ++j) {
-                    vol += w(i, j);
-                    if (j >= s && j < e)
-                        within += w(i, j);
-                }
-            cost[std::size_t(s)][std::size_t(e)] = (vol - within) / vol;
+        double vol = 0.0, within = 0.0;
+        for (int e = s + 1; e <= n; ++e) {
+            const int f = e - 1; // frame added
+            vol += degree[std::size_t(f)];
+            within += w(f, f);
+            for (int i = std::max(s, f - w.bandwidth()); i < f; ++i)
+                within += 2.0 * w(i, f);
+            if (e - s >= minLen)
+                cost[std::size_t(s)][std::size_t(e)] = (vol - within) / vol;
         }
     }
+    std::vector<double> optima;
     std::vector<double> f(std::size_t(n) + 1, kInf), g;
     for (int e = minLen; e <= n; ++e)
         f[std::size_t(e)] = cost[0][std::size_t(e)];
-    for (int layer = 2; layer <= k; ++layer) {
+    optima.push_back(f[std::size_t(n)]);
+    for (int layer = 2; layer <= maxK; ++layer) {
         g.assign(std::size_t(n) + 1, kInf);
         for (int e = 1; e <= n; ++e)
             for (int s = 1; s + minLen <= e; ++s)
                 g[std::size_t(e)] = std::min(g[std::size_t(e)], f[std::size_t(s)] + cost[std::size_t(s)][std::size_t(e)]);
         f.swap(g);
+        optima.push_back(f[std::size_t(n)]);
     }
-    return f[std::size_t(n)];
+    return optima;
 }
 
 TEST(ExactNcut, PrunedSearchMatchesAnUnprunedReferenceOnBlockGraphs)
@@ -129,8 +134,26 @@ TEST(ExactNcut, PrunedSearchMatchesAnUnprunedReferenceOnBlockGraphs)
         ExactNcutParams params;
         params.minSegmentFrames = 3;
         const ExactNcutSolution solution = ExactNcut::solve(w, 7, params);
-        for (int k : {2, 4, 7})
-            EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], referenceOptimum(w, k, 3), 1e-9) << seed << " k " << k;
+        const std::vector<double> reference = referenceOptima(w, 7, 3);
+        for (int k = 1; k <= 7; ++k)
+            EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], reference[std::size_t(k - 1)], 1e-9) << seed << " k " << k;
+    }
+}
+
+TEST(ExactNcut, PrunedSearchMatchesAnUnprunedReferenceOnLongRandomGraphs)
+{
+    // A narrow band makes almost every candidate segment "long", where the block pruning acts.
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+        const BandedMatrix w = test::randomBandedGraph(500, 3 + int(seed) * 2, seed, 0.2);
+        for (int minLen : {1, 7}) {
+            ExactNcutParams params;
+            params.minSegmentFrames = minLen;
+            const ExactNcutSolution solution = ExactNcut::solve(w, 9, params);
+            const std::vector<double> reference = referenceOptima(w, 9, minLen);
+            for (int k = 1; k <= 9; ++k)
+                EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], reference[std::size_t(k - 1)], 1e-9)
+                    << seed << " min " << minLen << " k " << k;
+        }
     }
 }
 
