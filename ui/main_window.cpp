@@ -48,6 +48,7 @@
 #include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTableView>
 #include <QToolBar>
 #include <QToolButton>
@@ -322,22 +323,24 @@ QWidget* MainWindow::buildTransport()
     bar->setAutoFillBackground(true);
     auto* layout = new QHBoxLayout(bar);
     layout->setContentsMargins(8, 4, 8, 0);
-    auto button = [layout](QAction* action, const QString& text) {
+    auto button = [layout, bar](QAction* action, QStyle::StandardPixmap icon) {
         auto* b = new QToolButton;
+        if (icon != QStyle::SP_CustomBase)
+            action->setIcon(bar->style()->standardIcon(icon));
         b->setDefaultAction(action);
-        b->setText(text);
+        b->setToolButtonStyle(icon != QStyle::SP_CustomBase ? Qt::ToolButtonIconOnly : Qt::ToolButtonTextOnly);
         b->setAutoRaise(true);
         b->setMinimumWidth(32);
         layout->addWidget(b);
         return b;
     };
-    button(m_previousCutAction, QStringLiteral("⏮"));
-    button(m_stepBackAction, QStringLiteral("◀"));
-    m_playButton = button(m_playAction, QStringLiteral("▶"));
-    button(m_stepForwardAction, QStringLiteral("▶|"));
-    button(m_nextCutAction, QStringLiteral("⏭"));
-    auto* loop = button(m_loopAction, tr("Loop"));
-    loop->setCheckable(true);
+    button(m_previousCutAction, QStyle::SP_MediaSkipBackward);
+    button(m_stepBackAction, QStyle::SP_MediaSeekBackward);
+    m_playButton = button(m_playAction, QStyle::SP_MediaPlay);
+    button(m_stepForwardAction, QStyle::SP_MediaSeekForward);
+    button(m_nextCutAction, QStyle::SP_MediaSkipForward);
+    m_loopAction->setIconText(tr("Loop"));
+    button(m_loopAction, QStyle::SP_CustomBase);
     layout->addSpacing(12);
     layout->addWidget(new QLabel(tr("Speed:")));
     m_speed = new QComboBox;
@@ -445,7 +448,7 @@ void MainWindow::connectParts()
     connect(m_playback, &PlaybackController::frameChanged, this, &MainWindow::onFrameChanged);
     connect(m_playback, &PlaybackController::playingChanged, this, [this](bool playing) {
         m_playAction->setText(playing ? tr("&Pause") : tr("&Play"));
-        m_playButton->setText(playing ? QStringLiteral("❚❚") : QStringLiteral("▶"));
+        m_playAction->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     });
     connect(m_logScaleAction, &QAction::toggled, m_heatmap, &MsgHeatmap::setLogScale);
     connect(m_followRootAction, &QAction::toggled, m_skeleton, &SkeletonView::setFollowRoot);
@@ -792,7 +795,12 @@ void MainWindow::applyOutput(const SegmentationOutput& output)
     m_progress->hide();
     m_lastOutput = output;
     const SegmentationResult& result = output.result;
-    m_plot->setCurve(output.neighbourSimilarity, output.workingFrameNumbers);
+    // w(k, k+1) is drawn at working frame k: one frame number per value.
+    std::vector<int> curveFrames = output.workingFrameNumbers;
+    curveFrames.resize(std::min(curveFrames.size(), output.neighbourSimilarity.size()));
+    std::vector<float> curve = output.neighbourSimilarity;
+    curve.resize(curveFrames.size());
+    m_plot->setCurve(std::move(curve), std::move(curveFrames));
     m_heatmap->setGraph(output.graph, output.workingFrameNumbers);
 
     QString status;

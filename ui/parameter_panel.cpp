@@ -76,7 +76,9 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     auto* fpsRow = new QHBoxLayout;
     fpsRow->addWidget(m_workingFps, 1);
     fpsRow->addWidget(m_fpsNote);
-    form->addRow(tr("&Working rate:"), fpsRow);
+    auto* fpsLabel = new QLabel(tr("&Working rate:"));
+    fpsLabel->setBuddy(m_workingFps);
+    form->addRow(fpsLabel, fpsRow);
 
     m_sigmaFrames = new QDoubleSpinBox;
     m_sigmaFrames->setRange(1.0, 100000.0);
@@ -93,7 +95,9 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     auto* sigmaRow = new QHBoxLayout;
     sigmaRow->addWidget(m_sigmaFrames, 1);
     sigmaRow->addWidget(m_sigmaSeconds, 1);
-    form->addRow(tr("&Sigma:"), sigmaRow);
+    auto* sigmaLabel = new QLabel(tr("&Sigma:"));
+    sigmaLabel->setBuddy(m_sigmaFrames);
+    form->addRow(sigmaLabel, sigmaRow);
     m_autoSigma = new QCheckBox(tr("Choose sigma automatically"));
     form->addRow(QString(), m_autoSigma);
 

@@ -46,7 +46,7 @@ int SegmentListModel::columnCount(const QModelIndex& parent) const
 
 QVariant SegmentListModel::data(const QModelIndex& index, int role) const
 {
-    if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
+    if (!index.isValid() || !checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
         return {};
     const int s = index.row();
     const int first = m_document->segmentFirst(s);
@@ -98,7 +98,7 @@ QVariant SegmentListModel::headerData(int section, Qt::Orientation orientation, 
 
 Qt::ItemFlags SegmentListModel::flags(const QModelIndex& index) const
 {
-    if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
+    if (!index.isValid() || !checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
         return Qt::NoItemFlags;
     Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemNeverHasChildren;
     if (index.column() == LabelColumn && m_rename)
@@ -108,7 +108,7 @@ Qt::ItemFlags SegmentListModel::flags(const QModelIndex& index) const
 
 bool SegmentListModel::setData(const QModelIndex& index, const QVariant& value, int role)
 {
-    if (role != Qt::EditRole || index.column() != LabelColumn || !m_rename
+    if (role != Qt::EditRole || !index.isValid() || index.column() != LabelColumn || !m_rename
         || !checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
         return false;
     const QString name = value.toString().trimmed();

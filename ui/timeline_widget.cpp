@@ -108,7 +108,8 @@ void TimelineWidget::paintEvent(QPaintEvent*)
         const double x = bar.left() + t * pixelsPerSecond;
         p.drawLine(QPointF(x, RulerHeight + 2), QPointF(x, RulerHeight + 6));
         const int whole = int(std::lround(t));
-        p.drawText(QRectF(x - 30, 0, 60, RulerHeight), Qt::AlignCenter,
+        const double left = std::clamp(x - 30.0, 0.0, width() - 60.0);
+        p.drawText(QRectF(left, 0, 60, RulerHeight), x - 30.0 < 0 ? Qt::AlignLeft | Qt::AlignVCenter : Qt::AlignCenter,
                    QStringLiteral("%1:%2").arg(whole / 60).arg(whole % 60, 2, 10, QLatin1Char('0')));
     }
 

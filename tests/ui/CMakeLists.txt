@@ -1,5 +1,37 @@
 # SPDX-License-Identifier: MIT
-# GUI tests. The view widgets' tests live in views/ (owned by the views engineer).
+# GUI tests. They link motioncuts::ui (never app sources) and run one QApplication per
+# binary, so each binary is one CTest test (gtest discovery would need a display at build time).
+# Tests that create the main window (its skeleton view is OpenGL) run under xvfb-run; the
+# rest use the offscreen platform.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+find_program(MOTIONCUTS_XVFB_RUN xvfb-run)
+
+function(motioncuts_add_ui_test name)
+  cmake_parse_arguments(ARG "NEEDS_DISPLAY" "" "SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} qt_test_main.cpp)
+  target_link_libraries(${name} PRIVATE motioncuts::ui Qt6::Test GTest::gtest motioncuts_test_support)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  if(ARG_NEEDS_DISPLAY)
+    if(MOTIONCUTS_XVFB_RUN)
+      add_test(NAME ${name} COMMAND ${MOTIONCUTS_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${name}>)
+    else()
+      # Without xvfb-run the test says so and skips (exit 77), or fails under CI=true.
+      add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env MOTIONCUTS_NO_XVFB=1 $<TARGET_FILE:${name}>)
+      set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  else()
+    add_test(NAME ${name} COMMAND $<TARGET_FILE:${name}>)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+  set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "CI=$ENV{CI}")
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900 LABELS ui)
+endfunction()
+
+motioncuts_add_ui_test(ui_segment_list_model_test SOURCES segment_list_model_test.cpp)
+motioncuts_add_ui_test(ui_cut_editing_test SOURCES cut_editing_test.cpp)
+motioncuts_add_ui_test(ui_segmentation_worker_test SOURCES segmentation_worker_test.cpp)
+motioncuts_add_ui_test(ui_main_window_test NEEDS_DISPLAY SOURCES main_window_test.cpp)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views/CMakeLists.txt)
   add_subdirectory(views)
 endif()

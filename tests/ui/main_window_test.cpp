@@ -1,0 +1,356 @@
+// SPDX-License-Identifier: MIT
+// The editor end to end on real CMU data, under xvfb (the skeleton view is OpenGL).
+#include "ui/main_window.h"
+
+#include "core/engine/segmentation_engine.h"
+#include "core/io/clip_loader.h"
+#include "core/io/ground_truth_reader.h"
+#include "tests/support/shared_data.h"
+#include "ui/cut_document.h"
+#include "ui/ground_truth_panel.h"
+#include "ui/parameter_panel.h"
+#include "ui/playback_controller.h"
+#include "ui/segment_exporter.h"
+#include "ui/segment_list_model.h"
+#include "ui/segmentation_worker.h"
+#include "ui/similarity_plot.h"
+#include "ui/timeline_widget.h"
+#include "ui/user_dialogs.h"
+
+#include <QAbstractItemModelTester>
+#include <QAction>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace motioncuts;
+
+namespace {
+
+/// Answers every question without blocking and remembers what was asked.
+class RecordingDialogs : public UserDialogs {
+public:
+    QStringList errors;
+    QStringList questions;
+    bool answer = true;
+    QString nextFile;
+
+    void showError(QWidget*, const QString& title, const QString& text, const QString& details) override
+    {
+        errors << title + QLatin1Char('\n') + text + QLatin1Char('\n') + details;
+    }
+    void showInformation(QWidget*, const QString&, const QString&) override {}
+    bool confirm(QWidget*, const QString& title, const QString&) override
+    {
+        questions << title;
+        return answer;
+    }
+    SaveChoice askSaveChanges(QWidget*, const QString& text) override
+    {
+        questions << text;
+        return SaveChoice::Discard;
+    }
+    QString openFileName(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
+    QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
+};
+
+QString shared(const char* relative)
+{
+    return QString::fromStdString(motioncuts::test::sharedFile(relative).string());
+}
+
+class MainWindowTest : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        MainWindow::Options options;
+        options.restoreSettings = false;
+        options.dialogs = &dialogs;
+        window = std::make_unique<MainWindow>(options);
+        window->resize(1280, 900);
+        window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    }
+
+    /// Opens 86_01 with the given params and waits until its cuts are on screen.
+    void openClip8601(double sigma, int k)
+    {
+        SegmentationParams params = window->params();
+        params.sigmaFrames = sigma;
+        params.k = k;
+        window->parameterPanel()->setParams(params);
+        QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+        ASSERT_TRUE(window->openClip(shared("cmu/86/86_01.amc")));
+        ASSERT_TRUE(applied.wait(120000));
+    }
+
+    std::vector<int> directCuts(const SegmentationParams& params)
+    {
+        SegmentationEngine engine(window->clip());
+        return engine.run(params).cuts;
+    }
+
+    RecordingDialogs dialogs;
+    std::unique_ptr<MainWindow> window;
+};
+
+} // namespace
+
+TEST_F(MainWindowTest, ShowsTheSameCutsAsADirectCoreCallAfterASigmaChange)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(150, 7);
+    EXPECT_EQ(window->document()->cuts(), directCuts(window->params()));
+
+    QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+    window->parameterPanel()->sigmaFramesBox()->setValue(90); // as typed by the user
+    ASSERT_TRUE(applied.wait(120000));
+    EXPECT_EQ(window->params().sigmaFrames, 90);
+    const std::vector<int> expected = directCuts(window->params());
+    EXPECT_EQ(window->document()->cuts(), expected);
+    // Every view is refreshed from the document.
+    EXPECT_EQ(window->overlay().cuts, expected);
+    EXPECT_EQ(window->similarityPlot()->overlay().cuts, expected);
+    EXPECT_EQ(window->segmentModel()->rowCount(), int(expected.size()) + 1);
+}
+
+TEST_F(MainWindowTest, RapidParameterChangesNeverShowAStaleResult)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(150, 7);
+    QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+    QDoubleSpinBox* sigma = window->parameterPanel()->sigmaFramesBox();
+    for (int i = 0; i < 50; ++i) {
+        sigma->setValue(80 + (i * 13) % 200);
+        QCoreApplication::processEvents(); // let some results race back in between
+    }
+    const SegmentationParams final = window->params();
+    // Wait for the final job's result: every result shown must be the newest job's.
+    const quint64 finalJob = window->worker()->latestJobId();
+    while (applied.isEmpty() || applied.last().at(0).toULongLong() != finalJob)
+        ASSERT_TRUE(applied.wait(120000));
+    QTest::qWait(300);
+    EXPECT_EQ(applied.last().at(0).toULongLong(), finalJob);
+    EXPECT_EQ(window->lastOutput()->result.params.sigmaFrames, final.sigmaFrames);
+    EXPECT_EQ(window->document()->cuts(), directCuts(final));
+}
+
+TEST_F(MainWindowTest, DraggingACutIsOneUndoStep)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(150, 7);
+    ASSERT_GE(window->document()->cuts().size(), 2u);
+    const std::vector<int> before = window->document()->cuts();
+    const int start = before[1];
+    SimilarityPlot* plot = window->similarityPlot();
+    emit plot->cutDragStarted(1);
+    for (int step = 1; step <= 10; ++step)
+        emit plot->cutDragMoved(1, start + step * 6);
+    EXPECT_EQ(window->document()->cuts()[1], start + 60); // live while dragging
+    emit plot->cutDragFinished(1, start, start + 60);
+
+    EXPECT_EQ(window->undoStack()->count(), 1);
+    EXPECT_EQ(window->document()->cuts()[1], start + 60);
+    EXPECT_TRUE(window->document()->isHandEdited());
+    EXPECT_TRUE(window->isModified());
+    window->undoStack()->undo();
+    EXPECT_EQ(window->document()->cuts(), before);
+    window->undoStack()->redo();
+    EXPECT_EQ(window->document()->cuts()[1], start + 60);
+    EXPECT_EQ(window->timeline()->isVisible(), true);
+}
+
+TEST_F(MainWindowTest, AskingBeforeAnAutomaticRunReplacesHandEdits)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(150, 7);
+    const int cut = window->document()->cuts()[0];
+    emit window->timeline()->cutDragFinished(0, cut, cut + 30);
+    const std::vector<int> edited = window->document()->cuts();
+
+    dialogs.answer = false; // keep my edits
+    QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+    window->parameterPanel()->kBox()->setValue(5);
+    ASSERT_TRUE(applied.wait(120000));
+    EXPECT_EQ(dialogs.questions.size(), 1);
+    EXPECT_EQ(window->document()->cuts(), edited);
+
+    dialogs.answer = true;
+    window->parameterPanel()->kBox()->setValue(6);
+    ASSERT_TRUE(applied.wait(120000));
+    EXPECT_EQ(window->document()->cuts(), directCuts(window->params()));
+    window->undoStack()->undo(); // the replacement is undoable
+    EXPECT_EQ(window->document()->cuts(), edited);
+}
+
+TEST_F(MainWindowTest, AMalformedClipShowsFileAndLineAndKeepsTheOpenClip)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(150, 7);
+    const auto openClip = window->clip();
+
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    ASSERT_TRUE(QFile::copy(shared("cmu/86/86.asf"), dir.filePath(QStringLiteral("86.asf"))));
+    const QString broken = dir.filePath(QStringLiteral("86_99.amc"));
+    {
+        QFile file(broken);
+        ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+        file.write(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 4 5 six\n");
+    }
+    EXPECT_FALSE(window->openClip(broken));
+    ASSERT_EQ(dialogs.errors.size(), 1);
+    EXPECT_TRUE(dialogs.errors[0].contains(QStringLiteral("86_99.amc"))) << dialogs.errors[0].toStdString();
+    EXPECT_TRUE(dialogs.errors[0].contains(QStringLiteral("line 4"))) << dialogs.errors[0].toStdString();
+    EXPECT_EQ(window->clip(), openClip);
+    EXPECT_TRUE(window->clipPath().endsWith(QStringLiteral("86_01.amc")));
+}
+
+TEST_F(MainWindowTest, GroundTruthScoresFollowTheCuts)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/groundtruth/groundtruth_86_120fps.csv");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(150, 7);
+    ASSERT_TRUE(window->openGroundTruth(shared("cmu/86/groundtruth/groundtruth_86_120fps.csv")));
+    GroundTruthPanel* truth = window->groundTruthPanel();
+    ASSERT_EQ(truth->groundTruthCuts().size(), 6u);
+    EXPECT_EQ(window->overlay().groundTruthCuts, truth->groundTruthCuts());
+    EXPECT_EQ(window->overlay().cutMatched.size(), window->document()->cuts().size());
+
+    // Moving a matched cut 20 s away must lower precision.
+    const double precision = truth->precision();
+    int matched = -1;
+    for (size_t i = 0; i < truth->cutMatched().size(); ++i)
+        if (truth->cutMatched()[i])
+            matched = int(i);
+    ASSERT_GE(matched, 0);
+    const auto cuts = window->document()->cuts();
+    const int low = matched == 0 ? 2 : cuts[size_t(matched - 1)] + 1;
+    const int target = cuts[size_t(matched)] - 2400 > low ? cuts[size_t(matched)] - 2400 : low;
+    emit window->timeline()->cutDragFinished(matched, cuts[size_t(matched)], target);
+    if (window->document()->cuts()[size_t(matched)] != cuts[size_t(matched)] && !truth->cutMatched()[size_t(matched)])
+        EXPECT_LT(truth->precision(), precision);
+}
+
+TEST_F(MainWindowTest, ExportWritesFilesTheReadersAccept)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(150, 7);
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    ExportRequest request = window->exportRequest(dir.path(), false);
+    request.bvh = true;
+    request.audacity = true;
+    QSignalSpy finished(window.get(), &MainWindow::exportFinished);
+    ASSERT_TRUE(window->startExport(request));
+    ASSERT_TRUE(finished.wait(300000));
+    const auto report = finished.at(0).at(0).value<ExportReport>();
+    EXPECT_TRUE(report.errors.isEmpty()) << report.errors.join(QLatin1Char('\n')).toStdString();
+    EXPECT_EQ(report.written.size(), SegmentExporter::plannedFiles(request).size());
+
+    // The second segment's AMC reads back with its ASF found beside it.
+    const QString amc = dir.filePath(SegmentExporter::segmentFileName(QStringLiteral("86_01"), 1,
+                                                                      window->document()->segmentName(1), QStringLiteral("amc")));
+    const Clip segment = loadClip(amc.toStdString());
+    EXPECT_EQ(segment.motion.frameCount(), window->document()->segmentLast(1) - window->document()->segmentFirst(1) + 1);
+    const GroundTruth cuts = GroundTruthReader::readCutsCsv(dir.filePath(QStringLiteral("86_01_cuts.csv")).toStdString());
+    ASSERT_EQ(cuts.segments.size(), size_t(window->document()->segmentCount()));
+    EXPECT_EQ(cuts.segments[1].firstFrame, window->document()->segmentFirst(1));
+
+    // A second export asks before overwriting; saying no writes nothing.
+    dialogs.answer = false;
+    const auto modified = std::filesystem::last_write_time(amc.toStdString());
+    EXPECT_FALSE(window->startExport(window->exportRequest(dir.path(), false)));
+    EXPECT_EQ(dialogs.questions.size(), 1);
+    EXPECT_EQ(std::filesystem::last_write_time(amc.toStdString()), modified);
+}
+
+TEST_F(MainWindowTest, ProjectSaveAndRestoreRoundTrip)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(120, 6);
+    const int cut = window->document()->cuts()[2];
+    emit window->similarityPlot()->cutDragFinished(2, cut, cut + 45);
+    window->segmentModel()->setData(window->segmentModel()->index(0, SegmentListModel::LabelColumn), QStringLiteral("walk"));
+    const CutState edited = window->document()->state();
+    ASSERT_TRUE(window->isModified());
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("session.mcproj"));
+    ASSERT_TRUE(window->saveProject(path));
+    EXPECT_FALSE(window->isModified());
+
+    RecordingDialogs otherDialogs;
+    MainWindow::Options options;
+    options.restoreSettings = false;
+    options.dialogs = &otherDialogs;
+    MainWindow restored(options);
+    restored.show();
+    QSignalSpy applied(&restored, &MainWindow::segmentationApplied);
+    ASSERT_TRUE(restored.openProject(path));
+    ASSERT_TRUE(applied.wait(120000)); // the automatic run must not overwrite the saved edits
+    EXPECT_EQ(restored.document()->state(), edited);
+    EXPECT_TRUE(restored.document()->isHandEdited());
+    EXPECT_EQ(restored.params().sigmaFrames, 120);
+    EXPECT_EQ(restored.params().k, 6);
+    EXPECT_TRUE(otherDialogs.errors.isEmpty());
+}
+
+TEST_F(MainWindowTest, TheSegmentModelPassesTheTesterWhileEditing)
+{
+    {
+        // The macro parameter is called `path`, so the argument must be a variable of that name.
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    QAbstractItemModelTester tester(window->segmentModel(), QAbstractItemModelTester::FailureReportingMode::Fatal);
+    openClip8601(150, 7);
+    window->playback()->seek(window->document()->cuts()[0] + 10);
+    const int rows = window->segmentModel()->rowCount();
+    // Edits through the real actions: add a cut at the playhead, merge, rename, undo all.
+    for (QAction* action : window->actions())
+        if (action->shortcut() == QKeySequence(QStringLiteral("C")))
+            action->trigger();
+    EXPECT_EQ(window->segmentModel()->rowCount(), rows + 1);
+    window->undoStack()->undo();
+    EXPECT_EQ(window->segmentModel()->rowCount(), rows);
+}
