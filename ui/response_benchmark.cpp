@@ -62,11 +62,13 @@ void ResponseBenchmark::next()
         QCoreApplication::exit(0);
         return;
     }
-    // Alternate between two sigmas 30 frames apart, as a user nudging the spin box would.
+    // A new sigma every time (never one the engine has cached a graph for), as a user
+    // stepping through values would: 11, 22, 33 ... frames above the start value.
     QDoubleSpinBox* sigma = m_window->parameterPanel()->sigmaFramesBox();
-    const double base = m_window->params().sigmaFrames;
+    if (m_sample == 0)
+        m_baseSigma = m_window->params().sigmaFrames;
     m_startNs = nowNs();
-    sigma->setValue(m_sample % 2 == 0 ? base + 30.0 : base - 30.0);
+    sigma->setValue(m_baseSigma + 11.0 * (m_sample + 1));
 }
 
 } // namespace motioncuts

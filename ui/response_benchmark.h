@@ -25,6 +25,7 @@ private:
     int m_repeats;
     int m_sample = -1; ///< -1: waiting for the first (cold) run
     qint64 m_startNs = 0;
+    double m_baseSigma = 150.0;
     std::vector<double> m_millis;
 };
 
