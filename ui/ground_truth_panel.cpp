@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "ui/ground_truth_panel.h"
 
+#include "core/eval/cut_evaluation.h"
 #include "core/io/ground_truth_reader.h"
 
 #include <QDoubleSpinBox>
@@ -27,33 +28,16 @@ struct Scores {
 // The one place the panel reaches into core/eval.
 Scores scoreCuts(const std::vector<int>& cuts, const GroundTruth& truth, double toleranceSeconds, double fps)
 {
-    // MC_EVAL_CALL
+    EvaluationOptions options;
+    options.toleranceSeconds = toleranceSeconds;
+    options.fps = fps;
+    const CutEvaluation evaluation = evaluateCuts(cuts, truth, options);
     Scores s;
-    s.matched.assign(cuts.size(), false);
-    const double tol = toleranceSeconds * fps;
-    std::vector<bool> used(truth.cuts.size(), false);
-    for (size_t i = 0; i < cuts.size(); ++i) {
-        int best = -1;
-        double bestDistance = 1e300;
-        for (size_t j = 0; j < truth.cuts.size(); ++j) {
-            if (used[j])
-                continue;
-            const auto& c = truth.cuts[j];
-            const double d = cuts[i] < c.windowFirst ? c.windowFirst - cuts[i] : cuts[i] > c.windowLast ? cuts[i] - c.windowLast : 0.0;
-            if (d <= tol && d < bestDistance) {
-                bestDistance = d;
-                best = int(j);
-            }
-        }
-        if (best >= 0) {
-            used[size_t(best)] = true;
-            s.matched[i] = true;
-            ++s.matchedTrue;
-        }
-    }
-    s.precision = cuts.empty() ? 0.0 : 100.0 * s.matchedTrue / double(cuts.size());
-    s.recall = truth.cuts.empty() ? 0.0 : 100.0 * s.matchedTrue / double(truth.cuts.size());
-    s.f1 = s.precision + s.recall > 0 ? 2 * s.precision * s.recall / (s.precision + s.recall) : 0.0;
+    s.precision = evaluation.precision;
+    s.recall = evaluation.recall;
+    s.f1 = evaluation.f1;
+    s.matchedTrue = evaluation.correct;
+    s.matched = evaluation.reportedMatched;
     return s;
 }
 
