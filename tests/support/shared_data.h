@@ -29,9 +29,9 @@ inline bool runningInCi()
 } // namespace motioncuts::test
 
 /// Skips (or fails under CI=true) the current test when `path` does not exist.
-#define MOTIONCUTS_REQUIRE_SHARED(path)                                                              \
+#define MOTIONCUTS_REQUIRE_SHARED(requiredPath_)                                                              \
     do {                                                                                             \
-        const std::filesystem::path mcRequired_ = (path);                                            \
+        const std::filesystem::path mcRequired_ = (requiredPath_);                                          \
         if (!std::filesystem::exists(mcRequired_)) {                                                 \
             if (::motioncuts::test::runningInCi())                                                   \
                 FAIL() << "CI=true but the shared CMU data is missing: " << mcRequired_              \
