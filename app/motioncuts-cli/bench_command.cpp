@@ -139,16 +139,16 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
         featureOptions.maxReducedDimension = 48;
     }
     FeatureMatrix features;
-    row("features", medianMs(repeats, [&] { features = FeatureExtractor::extract(clip, params.featureSet, featureOptions); }),
-        std::to_string(features.frameCount()) + " x " + std::to_string(features.dimension()));
+    const double featureMs = medianMs(repeats, [&] { features = FeatureExtractor::extract(clip, params.featureSet, featureOptions); });
+    row("features", featureMs, std::to_string(features.frameCount()) + " x " + std::to_string(features.dimension()));
     const int n = features.frameCount();
     const int band = MotionSimilarityGraph::bandFor(params.sigmaFrames, 1e-4, n);
     FrameSimilarity similarity;
     row("frame similarity w", medianMs(repeats, [&] { similarity = FrameSimilarity::compute(features.values, band); }),
         "band " + std::to_string(band) + ", N*band " + std::to_string(double(n) * band / 1e6) + " M");
     BandedMatrix W;
-    row("MSG W (reusing w)", medianMs(repeats, [&] { W = MotionSimilarityGraph::build(similarity, params.sigmaFrames); }),
-        std::to_string(W.memoryBytes() / 1000000) + " MB");
+    const double graphMs = medianMs(repeats, [&] { W = MotionSimilarityGraph::build(similarity, params.sigmaFrames); });
+    row("MSG W (reusing w)", graphMs, std::to_string(W.memoryBytes() / 1000000) + " MB");
     SpectralNcutParams spectral;
     spectral.minSegmentFrames = int(std::lround(params.minSegmentSeconds * features.fps));
     row("spectral ncut", medianMs(repeats, [&] { (void)SpectralNcut::segment(W, params.k, spectral); }));

@@ -5,7 +5,10 @@
 
 #include "core/engine/result_export.h"
 #include "core/engine/segmentation_engine.h"
+#include "core/io/atomic_file_writer.h"
 #include "core/io/cuts_writer.h"
+
+#include <cstdint>
 
 #include <filesystem>
 #include <iostream>
@@ -13,9 +16,24 @@
 
 namespace motioncuts::cli {
 
+namespace {
+
+/// W for peers (tests/benchmarks/sklearn_peer.py): int32 N, int32 bandwidth, then the upper
+/// band row by row as float32 (N * (bandwidth + 1) values, little-endian).
+void writeGraph(const std::string& path, const BandedMatrix& W, bool overwrite)
+{
+    AtomicFileWriter file(path, overwrite);
+    const std::int32_t header[2] = {W.size(), W.bandwidth()};
+    file.write({reinterpret_cast<const char*>(header), sizeof header});
+    file.write({reinterpret_cast<const char*>(W.upperRow(0)), W.memoryBytes()});
+    file.commit();
+}
+
+} // namespace
+
 int runSegment(const std::vector<std::string>& args, std::ostream& out)
 {
-    const Arguments a(args, {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment", "window"},
+    const Arguments a(args, {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment", "window", "export-graph"},
                       {"auto", "auto-sigma", "auto-k", "force"});
     if (a.positionals().size() != 1)
         throw UsageError{"segment takes exactly one CLIP.amc"};
@@ -30,6 +48,9 @@ int runSegment(const std::vector<std::string>& args, std::ostream& out)
     const SegmentationResult result = engine.run(params);
     if (result.status == SegmentationStatus::Cancelled)
         throw std::runtime_error("segmentation was cancelled");
+
+    if (const auto graphPath = a.value("export-graph"))
+        writeGraph(*graphPath, *engine.graph(result.params), a.has("force"));
 
     const Motion& motion = clip->motion;
     const auto segments = toCutSegments(result, motion.firstFrame, motion.frameNumber(motion.frameCount() - 1));

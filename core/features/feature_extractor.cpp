@@ -281,7 +281,8 @@ void FeatureExtractor::reduceDimension(FeatureMatrix& features, double energy, i
     const Eigen::RowVectorXd mean = x.colwise().mean();
     const Eigen::MatrixXd centred = x.rowwise() - mean;
     // Covariance is d x d (d <= a few hundred), cheaper than an SVD of the n x d data.
-    const Eigen::MatrixXd covariance = (centred.transpose() * centred) / double(x.rows() - 1);
+    Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(x.cols(), x.cols());
+    covariance.selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose(), 1.0 / double(x.rows() - 1));
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(covariance);
     const Eigen::VectorXd values = eig.eigenvalues().reverse().cwiseMax(0.0);
     const double total = values.sum();
