@@ -259,8 +259,9 @@ TEST_F(MainWindowTest, GroundTruthScoresFollowTheCuts)
     const int low = matched == 0 ? 2 : cuts[size_t(matched - 1)] + 1;
     const int target = cuts[size_t(matched)] - 2400 > low ? cuts[size_t(matched)] - 2400 : low;
     emit window->timeline()->cutDragFinished(matched, cuts[size_t(matched)], target);
-    if (window->document()->cuts()[size_t(matched)] != cuts[size_t(matched)] && !truth->cutMatched()[size_t(matched)])
+    if (window->document()->cuts()[size_t(matched)] != cuts[size_t(matched)] && !truth->cutMatched()[size_t(matched)]) {
         EXPECT_LT(truth->precision(), precision);
+    }
 }
 
 TEST_F(MainWindowTest, ExportWritesFilesTheReadersAccept)

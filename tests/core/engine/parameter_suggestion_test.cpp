@@ -33,6 +33,8 @@ struct SpliceCase {
 
 class AutomaticK : public ::testing::TestWithParam<SpliceCase> {};
 
+std::string subjectName(const ::testing::TestParamInfo<SpliceCase>& param) { return "subject" + param.param.subject; }
+
 TEST_P(AutomaticK, EqualsTheNumberOfSplicedClips)
 {
     const SpliceCase& c = GetParam();
@@ -57,12 +59,12 @@ TEST_P(AutomaticK, EqualsTheNumberOfSplicedClips)
 }
 
 INSTANTIATE_TEST_SUITE_P(CmuSplices, AutomaticK, ::testing::Values(SpliceCase{"16", {"01", "03", "05", "07"}}),
-                         [](const auto& info) { return "subject" + info.param.subject; });
+                         subjectName);
 
 // A known miss, kept visible (run with --gtest_also_run_disabled_tests): on 02_01+03+04
 // (walk, run, jump) automatic sigma and K find only half the junctions (recall 50).
 INSTANTIATE_TEST_SUITE_P(DISABLED_KnownMisses, AutomaticK, ::testing::Values(SpliceCase{"02", {"01", "03", "04"}}),
-                         [](const auto& info) { return "subject" + info.param.subject; });
+                         subjectName);
 
 TEST(ParameterSuggestion, EvidenceIsConsistent)
 {
