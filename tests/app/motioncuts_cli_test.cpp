@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Tests app/motioncuts-cli (info, export, make-demo) through the built binary.
+// Tests app/motioncuts-cli (info, export, make-demo, segment, evaluate, batch) through the built binary.
 #include "core/io/amc_reader.h"
 #include "core/io/clip_loader.h"
+#include "core/io/ground_truth_reader.h"
+#include "core/eval/cut_evaluation.h"
 #include "tests/support/shared_data.h"
 
 #include <gtest/gtest.h>
@@ -196,6 +198,93 @@ TEST_F(CliTest, MakeDemoReproducesTheShippedFiles)
     EXPECT_EQ(again.exitCode, 1);
     EXPECT_CONTAINS(again.err, "exists; pass --force to overwrite");
     EXPECT_EQ(run("make-demo --out " + quoted(out) + " --force").exitCode, 0);
+}
+
+} // namespace
+} // namespace motioncuts
+
+namespace motioncuts {
+namespace {
+
+// ---- segment, evaluate, batch ---------------------------------------------------------
+
+TEST_F(CliTest, SegmentWritesContiguousSegmentsThatFindTheDemoBehaviours)
+{
+    const fs::path out = m_dir / "cuts.csv";
+    const CliRun r = run("segment " + quoted(test::demoDataDir() / "demo.amc") + " --k 6 --out " + quoted(out));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const GroundTruth cuts = GroundTruthReader::readCutsCsv(out.string());
+    ASSERT_EQ(cuts.segments.size(), 6u);
+    EXPECT_EQ(cuts.segments.front().firstFrame, 1);
+    EXPECT_EQ(cuts.segments.back().lastFrame, 4320);
+    std::vector<int> reported;
+    for (const auto& cut : cuts.cuts)
+        reported.push_back(cut.frame);
+    const GroundTruth truth = GroundTruthReader::readCutsCsv((test::demoDataDir() / "demo_groundtruth.csv").string());
+    EvaluationOptions options;
+    options.fps = 120.0;
+    EXPECT_GE(evaluateCuts(reported, truth, options).f1, 80.0) << r.out;
+}
+
+TEST_F(CliTest, SegmentJsonCarriesEveryParameterAndTheNcut)
+{
+    const fs::path out = m_dir / "cuts.json";
+    const CliRun r = run("segment " + quoted(test::demoDataDir() / "demo.amc") + " --sigma 90 --k 4 --method spectral --out "
+                         + quoted(out));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string json = readBytes(out);
+    EXPECT_CONTAINS(json, "\"method\": \"spectral\"");
+    EXPECT_CONTAINS(json, "\"sigma_frames\": 90");
+    EXPECT_CONTAINS(json, "\"k\": 4");
+    EXPECT_CONTAINS(json, "\"ncut\": ");
+    EXPECT_CONTAINS(json, "\"segments\"");
+    // Nothing is overwritten without --force.
+    EXPECT_EQ(run("segment " + quoted(test::demoDataDir() / "demo.amc") + " --out " + quoted(out)).exitCode, 1);
+}
+
+TEST_F(CliTest, SegmentRejectsBadUsageAndBadInput)
+{
+    const std::string demo = quoted(test::demoDataDir() / "demo.amc");
+    EXPECT_EQ(run("segment " + demo + " --k 0 --out " + quoted(m_dir / "a.csv")).exitCode, 2);
+    EXPECT_EQ(run("segment " + demo + " --out " + quoted(m_dir / "a.txt")).exitCode, 2);
+    EXPECT_EQ(run("segment " + demo + " --method magic --out " + quoted(m_dir / "a.csv")).exitCode, 2);
+    const CliRun missing = run("segment " + quoted(m_dir / "none.amc") + " --out " + quoted(m_dir / "a.csv"));
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_CONTAINS(missing.err, "none.amc");
+}
+
+TEST_F(CliTest, EvaluatePrintsEveryMethodSideBySide)
+{
+    const CliRun r = run("evaluate --no-auto --trial demo --gt " + quoted(test::demoDataDir() / "demo_groundtruth.csv") + " "
+                         + quoted(test::demoDataDir() / "demo.amc"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* method : {"spectral (paper)", "exact (default)", "pca", "ppca", "gmm"})
+        EXPECT_CONTAINS(r.out, method);
+    EXPECT_CONTAINS(r.out, "K = ground truth's segment count");
+}
+
+TEST_F(CliTest, BatchIsResumableAndReportsABadClipWithoutStopping)
+{
+    const fs::path input = m_dir / "in";
+    fs::create_directories(input / "good");
+    fs::create_directories(input / "bad");
+    fs::copy_file(test::demoDataDir() / "demo.amc", input / "good" / "demo.amc");
+    fs::copy_file(test::demoDataDir() / "demo.asf", input / "good" / "demo.asf");
+    fs::copy_file(test::demoDataDir() / "demo.asf", input / "bad" / "bad.asf");
+    std::ofstream(input / "bad" / "bad.amc") << ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 three\n";
+    const fs::path output = m_dir / "out";
+
+    const CliRun first = run("batch " + quoted(input) + " --out " + quoted(output) + " --jobs 2 --k 6");
+    EXPECT_EQ(first.exitCode, 1) << first.out << first.err; // one clip failed
+    EXPECT_TRUE(fs::exists(output / "good" / "demo.json"));
+    const std::string summary = readBytes(output / "summary.csv");
+    EXPECT_CONTAINS(summary, "good/demo.amc,ok,4320,6,");
+    EXPECT_CONTAINS(summary, "bad/bad.amc,error,");
+    EXPECT_CONTAINS(summary, "bad.amc:4"); // the reader's file:line
+
+    const CliRun second = run("batch " + quoted(input) + " --out " + quoted(output) + " --k 6");
+    EXPECT_CONTAINS(readBytes(output / "summary.csv"), "good/demo.amc,skipped,");
+    EXPECT_CONTAINS(second.out, "1 already done");
 }
 
 } // namespace
