@@ -10,6 +10,8 @@
 #include "ui/screenshot_runner.h"
 
 #include <QApplication>
+#include <QByteArray>
+#include <QCoreApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QScreen>
@@ -18,28 +20,58 @@
 
 #include <algorithm>
 
-int main(int argc, char* argv[])
-{
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionCuts"));
-    QApplication::setApplicationName(QStringLiteral("MotionCuts"));
-    QApplication::setApplicationVersion(QStringLiteral(MOTIONCUTS_APP_VERSION));
+namespace {
 
-    QCommandLineParser parser;
+/// The editor's options; shared by the display-less --help/--version path and the GUI.
+void describeOptions(QCommandLineParser& parser)
+{
     parser.setApplicationDescription(QStringLiteral("Segment motion capture into behaviours with normalized cuts."));
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("AMC clip or .mcproj project to open"), QStringLiteral("[file]"));
-    const QCommandLineOption sigma(QStringLiteral("sigma"), QStringLiteral("Sigma in working frames."), QStringLiteral("S"));
-    const QCommandLineOption k(QStringLiteral("k"), QStringLiteral("Number of segments."), QStringLiteral("K"));
-    const QCommandLineOption groundTruth(QStringLiteral("gt"), QStringLiteral("Ground-truth table or cuts CSV."), QStringLiteral("FILE"));
-    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                        QStringLiteral("Render the window to FILE once segmented, then exit."), QStringLiteral("FILE"));
-    const QCommandLineOption benchmark(QStringLiteral("benchmark-response"),
-                                       QStringLiteral("Time sigma change -> cuts on screen, print, exit."));
-    const QCommandLineOption repeat(QStringLiteral("repeat"), QStringLiteral("Benchmark samples (default 10)."), QStringLiteral("N"), QStringLiteral("10"));
-    parser.addOptions({sigma, k, groundTruth, screenshot, benchmark, repeat});
+    parser.addOptions({
+        {QStringLiteral("sigma"), QStringLiteral("Sigma in working frames."), QStringLiteral("S")},
+        {QStringLiteral("k"), QStringLiteral("Number of segments."), QStringLiteral("K")},
+        {QStringLiteral("gt"), QStringLiteral("Ground-truth table or cuts CSV."), QStringLiteral("FILE")},
+        {QStringLiteral("screenshot"), QStringLiteral("Render the window to FILE once segmented, then exit."), QStringLiteral("FILE")},
+        {QStringLiteral("benchmark-response"), QStringLiteral("Time sigma change -> cuts on screen, print, exit.")},
+        {QStringLiteral("repeat"), QStringLiteral("Benchmark samples (default 10)."), QStringLiteral("N"), QStringLiteral("10")},
+    });
+}
+
+void setApplicationNames()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("MotionCuts"));
+    QCoreApplication::setApplicationName(QStringLiteral("MotionCuts"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(MOTIONCUTS_APP_VERSION));
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    // --help and --version must work without a display, so they are answered before any
+    // GUI object exists (QCommandLineParser::process exits after printing them).
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray arg(argv[i]);
+        if (arg == "--help" || arg == "-h" || arg == "--help-all" || arg == "--version" || arg == "-v") {
+            QCoreApplication core(argc, argv);
+            setApplicationNames();
+            QCommandLineParser parser;
+            describeOptions(parser);
+            parser.process(core);
+            return 0;
+        }
+    }
+
+    QApplication app(argc, argv);
+    setApplicationNames();
+    QCommandLineParser parser;
+    describeOptions(parser);
     parser.process(app);
+    const QString sigma = QStringLiteral("sigma"), k = QStringLiteral("k"), groundTruth = QStringLiteral("gt"),
+                  screenshot = QStringLiteral("screenshot"), benchmark = QStringLiteral("benchmark-response"),
+                  repeat = QStringLiteral("repeat");
 
     const bool unattended = parser.isSet(screenshot) || parser.isSet(benchmark);
     motioncuts::ConsoleDialogs consoleDialogs;
