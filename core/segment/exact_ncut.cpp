@@ -34,20 +34,56 @@ void validate(int n, int k, const ExactNcutParams& p)
                                     + std::to_string(n) + " frames");
 }
 
-} // namespace
+using Objective = ExactNcutParams::Objective;
 
-Segmentation ExactNcut::segment(const BandedMatrix& W, int k, const ExactNcutParams& params,
-                                const ProgressCallback& progress)
+/// The stationary null graph of Objective::NullNormalizedCut, W0(i, j) = m(|i - j|), as the
+/// 1-D tables its cuts need: cut0([s, e)) = D0[e] - D0[s] - assoc0[e - s], which for
+/// e - s >= bandwidth equals cross0[s] + cross0[e].
+struct NullTables {
+    std::vector<double> D0, cross0, assoc0;
+};
+
+NullTables nullTables(const BandedMatrix& W)
 {
-    return solve(W, k, params, progress).segmentation;
+    const int n = W.size();
+    const int b = std::min(W.bandwidth(), std::max(n - 1, 0));
+    // m(d): mean of the d-th diagonal; S1(t) = sum_{d=1..t} m(d), S2(t) = sum_{d=1..t} d m(d).
+    std::vector<double> m(std::size_t(b) + 1, 0.0), S1(std::size_t(b) + 1, 0.0), S2(std::size_t(b) + 1, 0.0);
+    for (int i = 0; i < n; ++i) {
+        const float* row = W.upperRow(i);
+        const int last = std::min(b, n - 1 - i);
+        for (int o = 0; o <= last; ++o)
+            m[std::size_t(o)] += row[o];
+    }
+    for (int d = 0; d <= b; ++d)
+        m[std::size_t(d)] /= double(n - d);
+    for (int d = 1; d <= b; ++d) {
+        S1[std::size_t(d)] = S1[std::size_t(d - 1)] + m[std::size_t(d)];
+        S2[std::size_t(d)] = S2[std::size_t(d - 1)] + double(d) * m[std::size_t(d)];
+    }
+    NullTables t;
+    t.D0.assign(std::size_t(n) + 1, 0.0);
+    t.cross0.assign(std::size_t(n) + 1, 0.0);
+    t.assoc0.assign(std::size_t(n) + 1, 0.0);
+    for (int i = 0; i < n; ++i) {
+        const double right = S1[std::size_t(std::min(b, n - 1 - i))];
+        const double left = S1[std::size_t(std::min(b, i))];
+        t.D0[std::size_t(i) + 1] = t.D0[std::size_t(i)] + m[0] + right + left;
+        t.cross0[std::size_t(i) + 1] = std::max(0.0, t.cross0[std::size_t(i)] + right - left);
+    }
+    t.cross0[std::size_t(n)] = 0.0;
+    for (int L = 1; L <= n; ++L) {
+        const std::size_t top = std::size_t(std::min(L - 1, b));
+        t.assoc0[std::size_t(L)] = double(L) * m[0] + 2.0 * (double(L) * S1[top] - S2[top]);
+    }
+    return t;
 }
 
-ExactNcutSolution ExactNcut::solve(const BandedMatrix& W, int K, const ExactNcutParams& params,
-                                   const ProgressCallback& progress)
+template <Objective Obj>
+ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams& params, const ProgressCallback& progress)
 {
     const int n = W.size();
     const int b = W.bandwidth();
-    validate(n, K, params);
     const int minSeg = params.minSegmentFrames;
     const int maxSeg = params.maxSegmentFrames;
 
@@ -85,6 +121,16 @@ ExactNcutSolution ExactNcut::solve(const BandedMatrix& W, int K, const ExactNcut
     std::vector<double> crossBlockMin(blocks, kInf);
     for (int s = 0; s <= n; ++s)
         crossBlockMin[std::size_t(s / kBlock)] = std::min(crossBlockMin[std::size_t(s / kBlock)], cross[std::size_t(s)]);
+    // NullNormalizedCut: the null graph's tables, and per block the largest cross0 (the
+    // pruning bound needs an upper bound on the denominator cut0 = cross0(s) + cross0(e)).
+    NullTables null;
+    std::vector<double> cross0BlockMax;
+    if constexpr (Obj == Objective::NullNormalizedCut) {
+        null = nullTables(W);
+        cross0BlockMax.assign(blocks, 0.0);
+        for (int s = 0; s <= n; ++s)
+            cross0BlockMax[std::size_t(s / kBlock)] = std::max(cross0BlockMax[std::size_t(s / kBlock)], null.cross0[std::size_t(s)]);
+    }
 
     // F[k][e]: optimal cost of k segments covering [0, e); arg = start of the last one.
     const std::size_t stride = std::size_t(n) + 1;
@@ -119,16 +165,38 @@ ExactNcutSolution ExactNcut::solve(const BandedMatrix& W, int K, const ExactNcut
         const double De = D[std::size_t(e)];
         const double crossE = cross[std::size_t(e)];
         const int shortLo = std::max(sMin, e - b + 1);
+        const double diagE = diagPrefix[std::size_t(e)];
         for (int s = shortLo; s <= sMax; ++s) {
             const double vol = De - D[std::size_t(s)];
-            const double within = 2.0 * X[std::size_t(s)] + (diagPrefix[std::size_t(e)] - diagPrefix[std::size_t(s)]);
-            shortCost[std::size_t(s - shortLo)] = vol > 0.0 ? std::max(0.0, vol - within) / vol : 0.0;
+            const double diag = diagE - diagPrefix[std::size_t(s)];
+            const double within = 2.0 * X[std::size_t(s)] + diag;
+            double c;
+            if constexpr (Obj == Objective::NormalizedCut) {
+                c = vol > 0.0 ? std::max(0.0, vol - within) / vol : 0.0;
+            } else if constexpr (Obj == Objective::NullNormalizedCut) {
+                const double cut0 = null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)];
+                c = cut0 > 0.0 ? std::max(0.0, vol - within) / cut0 : 0.0;
+            } else {
+                c = diag - within / double(e - s);
+            }
+            shortCost[std::size_t(s - shortLo)] = c;
         }
         const int longHi = std::min(sMax, e - b);
+        // A long run [s, e) (e - s >= bandwidth): cut = cross(s) + cross(e) exactly.
+        const double cross0E = Obj == Objective::NullNormalizedCut ? null.cross0[std::size_t(e)] : 0.0;
+        auto longCost = [&](int s) {
+            const double cut = cross[std::size_t(s)] + crossE;
+            if constexpr (Obj == Objective::NormalizedCut)
+                return cut / std::max(De - D[std::size_t(s)], kTinyVolume);
+            else if constexpr (Obj == Objective::NullNormalizedCut)
+                return cut / std::max(null.cross0[std::size_t(s)] + cross0E, kTinyVolume);
+            else
+                return (diagE - diagPrefix[std::size_t(s)]) - (De - D[std::size_t(s)] - cut) / double(e - s);
+        };
         auto cost = [&](int s) {
             if (s >= shortLo)
                 return shortCost[std::size_t(s - shortLo)];
-            return (cross[std::size_t(s)] + crossE) / std::max(De - D[std::size_t(s)], kTinyVolume);
+            return longCost(s);
         };
 
         // k = 1: a single segment [0, e).
@@ -175,20 +243,24 @@ ExactNcutSolution ExactNcut::solve(const BandedMatrix& W, int K, const ExactNcut
                 for (int block = longHi / kBlock; block >= lo / kBlock; --block) {
                     const int bs = std::max(block * kBlock, lo);
                     const int be = std::min(block * kBlock + kBlock - 1, longHi);
-                    // Lower bound over the block: F >= block min, cross(s) >= block min and
-                    // vol(s, e) <= vol(bs, e).
-                    const double bound = prevBlockMin[block]
-                        + (crossBlockMin[std::size_t(block)] + crossE) / std::max(De - D[std::size_t(bs)], kTinyVolume);
-                    if (!(bound < best))
-                        continue;
+                    // Lower bound over the block: F >= block min, cross(s) >= block min and the
+                    // denominator <= its block maximum (Ncut: vol(s, e) <= vol(bs, e); null cut:
+                    // cross0(s) <= block max). Kernel k-means has no such bound: scan every block.
+                    if constexpr (Obj != Objective::KernelKMeans) {
+                        const double denominator = Obj == Objective::NormalizedCut
+                            ? De - D[std::size_t(bs)]
+                            : cross0BlockMax[std::size_t(block)] + cross0E;
+                        const double bound = prevBlockMin[block]
+                            + (crossBlockMin[std::size_t(block)] + crossE) / std::max(denominator, kTinyVolume);
+                        if (!(bound < best))
+                            continue;
+                    }
                     double blockBest = kInf;
                     for (int s = bs; s <= be; ++s)
-                        blockBest = std::min(blockBest, prev[s] + (cross[std::size_t(s)] + crossE)
-                                                                 / std::max(De - D[std::size_t(s)], kTinyVolume));
+                        blockBest = std::min(blockBest, prev[s] + longCost(s));
                     if (blockBest < best) {
                         for (int s = bs; s <= be; ++s)
-                            if (prev[s] + (cross[std::size_t(s)] + crossE) / std::max(De - D[std::size_t(s)], kTinyVolume)
-                                == blockBest) {
+                            if (prev[s] + longCost(s) == blockBest) {
                                 best = blockBest;
                                 bestS = s;
                                 break;
@@ -230,6 +302,29 @@ ExactNcutSolution ExactNcut::solve(const BandedMatrix& W, int K, const ExactNcut
     if (!reportProgress(progress, 1.0))
         return cancelled();
     return solution;
+}
+
+} // namespace
+
+Segmentation ExactNcut::segment(const BandedMatrix& W, int k, const ExactNcutParams& params,
+                                const ProgressCallback& progress)
+{
+    return solve(W, k, params, progress).segmentation;
+}
+
+ExactNcutSolution ExactNcut::solve(const BandedMatrix& W, int k, const ExactNcutParams& params,
+                                   const ProgressCallback& progress)
+{
+    validate(W.size(), k, params);
+    switch (params.objective) {
+    case Objective::NormalizedCut:
+        return solveWith<Objective::NormalizedCut>(W, k, params, progress);
+    case Objective::NullNormalizedCut:
+        return solveWith<Objective::NullNormalizedCut>(W, k, params, progress);
+    case Objective::KernelKMeans:
+        return solveWith<Objective::KernelKMeans>(W, k, params, progress);
+    }
+    throw std::invalid_argument("ExactNcut: unknown objective");
 }
 
 } // namespace motioncuts

@@ -10,6 +10,23 @@
 namespace motioncuts {
 
 struct ExactNcutParams {
+    /// What the DP minimises over contiguous partitions {A_k}. Every option is solved exactly.
+    enum class Objective {
+        /// sum_k cut(A_k) / vol(A_k): the paper's normalized cut. Under a graph of constant
+        /// feature similarity it costs about sigma / |A_k| per segment, so it prefers balanced
+        /// sizes.
+        NormalizedCut,
+        /// sum_k cut(A_k) / cut0(A_k), cut0 = the same run's cut in the stationary null graph
+        /// W0(i, j) = m(|i - j|), m(d) = mean of W over its d-th diagonal (the temporal kernel
+        /// times the average similarity at lag d, taken from W itself). Each segment costs the
+        /// ratio of its boundary weight to what a featureless clip would give: 1 per segment
+        /// under the null whatever the sizes, so no preference for balanced segments.
+        NullNormalizedCut,
+        /// sum_k [ sum_{i in A_k} W_ii - assoc(A_k, A_k) / |A_k| ]: contiguous kernel k-means
+        /// (within-segment scatter in W's feature space).
+        KernelKMeans,
+    };
+    Objective objective = Objective::NormalizedCut;
     int minSegmentFrames = 1; ///< shortest segment allowed, working frames (>= 1)
     /// Longest segment allowed, working frames; 0 = unlimited. A positive value restricts the
     /// search to segmentations whose segments are all at most this long: the result is the
@@ -21,7 +38,9 @@ struct ExactNcutParams {
 /// Optimal contiguous segmentations for every number of segments up to K.
 struct ExactNcutSolution {
     Segmentation segmentation;              ///< the K-segment optimum (labels 0..K-1, one per segment)
-    std::vector<double> optimalNcutPerK;    ///< [k'-1] = optimal Ncut with k' segments, k' = 1..K (+inf if infeasible)
+    /// [k'-1] = optimal objective value (the Ncut for Objective::NormalizedCut) with k' segments,
+    /// k' = 1..K (+inf if infeasible)
+    std::vector<double> optimalNcutPerK;
     std::vector<std::vector<int>> cutsPerK; ///< [k'-1] = cuts of that optimum (empty if infeasible)
 };
 
@@ -39,10 +58,13 @@ struct ExactNcutSolution {
 /// positions with a valid lower bound (min F over the block + (min cross + cross(e)) / max vol),
 /// skipping blocks that cannot beat the best candidate: pruning never changes the optimum.
 /// Memory O(K * N); time O(K * N * bandwidth) plus the unpruned part of O(K * N^2).
+/// ExactNcutParams::objective selects another per-segment cost from the same prefix tables;
+/// NullNormalizedCut keeps the block pruning (with its own valid bound), KernelKMeans scans
+/// every start (O(K * N^2)).
 class ExactNcut {
 public:
     /// K-segment optimum on W (N working frames). cuts in W's frame indices; ncutValue is the
-    /// optimal Ncut (0 for K = 1). Status Cancelled (empty result) if `progress` returned false.
+    /// optimal objective value (for NormalizedCut the Ncut, 0 for K = 1). Status Cancelled (empty result) if `progress` returned false.
     /// Throws std::invalid_argument when K < 1, K * minSegmentFrames > N, minSegmentFrames < 1,
     /// maxSegmentFrames < 0, 0 < maxSegmentFrames < minSegmentFrames, or K * maxSegmentFrames < N.
     static Segmentation segment(const BandedMatrix& W, int k, const ExactNcutParams& params = {},

@@ -208,6 +208,158 @@ TEST(ExactNcut, RejectsImpossibleRequests)
     }
 }
 
+using Objective = ExactNcutParams::Objective;
+constexpr Objective kNewObjectives[] = {Objective::NullNormalizedCut, Objective::KernelKMeans};
+
+// The objectives from their definitions, on the dense matrix: the null graph is
+// W0(i, j) = m(|i - j|) with m(d) the mean of W's d-th diagonal, kept within the band.
+struct DenseObjective {
+    const BandedMatrix& w;
+    Objective objective;
+    std::vector<double> m;
+
+    DenseObjective(const BandedMatrix& matrix, Objective o)
+        : w(matrix)
+        , objective(o)
+    {
+        const int n = w.size();
+        for (int d = 0; d <= std::min(w.bandwidth(), n - 1); ++d) {
+            double sum = 0.0;
+            for (int i = 0; i + d < n; ++i)
+                sum += w(i, i + d);
+            m.push_back(sum / double(n - d));
+        }
+    }
+    double null(int i, int j) const
+    {
+        const int d = std::abs(i - j);
+        return d < int(m.size()) ? m[std::size_t(d)] : 0.0;
+    }
+    double segmentCost(int s, int e) const
+    {
+        const int n = w.size();
+        double cut = 0.0, cut0 = 0.0, assoc = 0.0, diag = 0.0;
+        for (int i = s; i < e; ++i) {
+            diag += w(i, i);
+            for (int j = 0; j < n; ++j) {
+                const double x = i <= j ? w(i, j) : w(j, i);
+                if (j >= s && j < e) {
+                    assoc += x;
+                } else {
+                    cut += x;
+                    cut0 += null(i, j);
+                }
+            }
+        }
+        if (objective == Objective::NullNormalizedCut)
+            return cut0 > 0.0 ? cut / cut0 : 0.0;
+        return diag - assoc / double(e - s);
+    }
+    double value(const std::vector<int>& cuts) const
+    {
+        double total = 0.0;
+        int s = 0;
+        for (std::size_t c = 0; c <= cuts.size(); ++c) {
+            const int e = c < cuts.size() ? cuts[c] : w.size();
+            total += segmentCost(s, e);
+            s = e;
+        }
+        return total;
+    }
+};
+
+TEST(ExactNcut, EveryObjectiveMatchesBruteForceOnSmallRandomGraphs)
+{
+    int cases = 0;
+    for (const Objective objective : kNewObjectives) {
+        for (unsigned seed = 1; seed <= 30; ++seed) {
+            std::mt19937 rng(seed);
+            const int n = 2 + int(rng() % 11); // 2..12
+            const int band = 1 + int(rng() % unsigned(n));
+            const BandedMatrix w = test::randomBandedGraph(n, band, seed, 0.1 * double(seed % 4));
+            const DenseObjective dense(w, objective);
+            for (int minLen = 1; minLen <= 3; ++minLen) {
+                const int maxK = std::min(5, n / minLen);
+                if (maxK < 1)
+                    continue;
+                ExactNcutParams params;
+                params.objective = objective;
+                params.minSegmentFrames = minLen;
+                const ExactNcutSolution solution = ExactNcut::solve(w, maxK, params);
+                for (int k = 1; k <= maxK; ++k) {
+                    double expected = kInf;
+                    test::forEachContiguousPartition(n, k, minLen, 0, [&](const std::vector<int>& cuts) {
+                        expected = std::min(expected, dense.value(cuts));
+                    });
+                    EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], expected, 1e-9)
+                        << int(objective) << " seed " << seed << " n " << n << " band " << band << " k " << k;
+                    const std::vector<int>& cuts = solution.cutsPerK[std::size_t(k - 1)];
+                    ASSERT_EQ(cuts.size(), std::size_t(k - 1));
+                    EXPECT_NEAR(dense.value(cuts), expected, 1e-9);
+                    ++cases;
+                }
+            }
+        }
+    }
+    EXPECT_GT(cases, 150);
+}
+
+// Reference DP over every start, costs from the dense definitions.
+std::vector<double> denseReferenceOptima(const BandedMatrix& w, Objective objective, int maxK, int minLen)
+{
+    const int n = w.size();
+    const DenseObjective dense(w, objective);
+    std::vector<std::vector<double>> cost(std::size_t(n) + 1, std::vector<double>(std::size_t(n) + 1, kInf));
+    for (int s = 0; s < n; ++s)
+        for (int e = s + minLen; e <= n; ++e)
+            cost[std::size_t(s)][std::size_t(e)] = dense.segmentCost(s, e);
+    std::vector<double> optima;
+    std::vector<double> f(std::size_t(n) + 1, kInf), g;
+    for (int e = minLen; e <= n; ++e)
+        f[std::size_t(e)] = cost[0][std::size_t(e)];
+    optima.push_back(f[std::size_t(n)]);
+    for (int layer = 2; layer <= maxK; ++layer) {
+        g.assign(std::size_t(n) + 1, kInf);
+        for (int e = 1; e <= n; ++e)
+            for (int s = 1; s + minLen <= e; ++s)
+                g[std::size_t(e)] = std::min(g[std::size_t(e)], f[std::size_t(s)] + cost[std::size_t(s)][std::size_t(e)]);
+        f.swap(g);
+        optima.push_back(f[std::size_t(n)]);
+    }
+    return optima;
+}
+
+TEST(ExactNcut, EveryObjectiveMatchesAReferenceOnLongGraphs)
+{
+    // Narrow bands: most runs are "long", where the null cut's block pruning acts.
+    for (const Objective objective : kNewObjectives) {
+        for (unsigned seed = 1; seed <= 2; ++seed) {
+            const BandedMatrix w = test::randomBandedGraph(220, 3 + int(seed) * 4, seed, 0.2);
+            for (int minLen : {1, 6}) {
+                ExactNcutParams params;
+                params.objective = objective;
+                params.minSegmentFrames = minLen;
+                const ExactNcutSolution solution = ExactNcut::solve(w, 6, params);
+                const std::vector<double> reference = denseReferenceOptima(w, objective, 6, minLen);
+                for (int k = 1; k <= 6; ++k)
+                    EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], reference[std::size_t(k - 1)], 1e-8)
+                        << int(objective) << " seed " << seed << " min " << minLen << " k " << k;
+            }
+        }
+    }
+}
+
+TEST(ExactNcut, EveryObjectiveRecoversPlantedContiguousBlocks)
+{
+    const std::vector<int> lengths = {40, 25, 60, 35};
+    const BandedMatrix w = test::blockGraph(test::contiguousBlocks(lengths), 30, 1.0, 0.05, 0.1, 9);
+    for (const Objective objective : kNewObjectives) {
+        ExactNcutParams params;
+        params.objective = objective;
+        EXPECT_EQ(ExactNcut::segment(w, 4, params).cuts, (std::vector<int>{40, 65, 125})) << int(objective);
+    }
+}
+
 TEST(ExactNcut, CancelsThroughTheProgressCallback)
 {
     const BandedMatrix w = test::randomBandedGraph(2000, 20, 3);
