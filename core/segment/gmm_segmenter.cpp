@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/segment/gmm_segmenter.h"
+#include "core/segment/baseline_support.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -16,31 +17,15 @@ namespace motioncuts {
 
 namespace {
 
+using baseline::allRowsEqual;
+using baseline::energyRank;
+using baseline::framesFromSeconds;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// mt19937_64's output sequence is fixed by the standard, unlike std's distributions, so
 /// this keeps results identical across standard libraries.
 double uniform01(std::mt19937_64& generator) { return double(generator() >> 11) * 0x1.0p-53; }
-
-int energyRank(const Eigen::VectorXd& eigenvaluesDescending, double energy)
-{
-    const double total = eigenvaluesDescending.sum();
-    if (!(total > 0.0))
-        return 0;
-    double kept = 0.0;
-    for (Eigen::Index r = 0; r < eigenvaluesDescending.size(); ++r) {
-        kept += eigenvaluesDescending[r];
-        if (kept >= energy * total * (1.0 - 1e-12))
-            return int(r + 1);
-    }
-    return int(eigenvaluesDescending.size());
-}
-
-bool allRowsEqual(const Eigen::MatrixXd& X)
-{
-    const double scale = 1.0 + X.cwiseAbs().maxCoeff();
-    return (X.rowwise() - X.row(0)).cwiseAbs().maxCoeff() <= 1e-12 * scale;
-}
 
 struct Run {
     int start = 0;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/segment/pca_segmenter.h"
+#include "core/segment/baseline_support.h"
 
 #include <Eigen/SVD>
 
@@ -13,34 +14,11 @@ namespace motioncuts {
 
 namespace {
 
+using baseline::allRowsEqual;
+using baseline::energyRank;
+using baseline::framesFromSeconds;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-int framesFromSeconds(double seconds, double fps, int minimum)
-{
-    return std::max(minimum, int(std::lround(seconds * fps)));
-}
-
-/// Smallest r whose leading squared singular values hold `energy` of their sum (0 when the
-/// window has no energy at all).
-int energyRank(const Eigen::VectorXd& squaredSingular, double energy)
-{
-    const double total = squaredSingular.sum();
-    if (!(total > 0.0))
-        return 0;
-    double kept = 0.0;
-    for (Eigen::Index r = 0; r < squaredSingular.size(); ++r) {
-        kept += squaredSingular[r];
-        if (kept >= energy * total * (1.0 - 1e-12))
-            return int(r + 1);
-    }
-    return int(squaredSingular.size());
-}
-
-bool allRowsEqual(const Eigen::MatrixXd& X)
-{
-    const double scale = 1.0 + X.cwiseAbs().maxCoeff();
-    return (X.rowwise() - X.row(0)).cwiseAbs().maxCoeff() <= 1e-12 * scale;
-}
 
 } // namespace
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/segment/ppca_segmenter.h"
+#include "core/segment/baseline_support.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -13,32 +14,11 @@ namespace motioncuts {
 
 namespace {
 
+using baseline::allRowsEqual;
+using baseline::energyRank;
+using baseline::framesFromSeconds;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-int framesFromSeconds(double seconds, double fps, int minimum)
-{
-    return std::max(minimum, int(std::lround(seconds * fps)));
-}
-
-int energyRank(const Eigen::VectorXd& eigenvaluesDescending, double energy)
-{
-    const double total = eigenvaluesDescending.sum();
-    if (!(total > 0.0))
-        return 0;
-    double kept = 0.0;
-    for (Eigen::Index r = 0; r < eigenvaluesDescending.size(); ++r) {
-        kept += eigenvaluesDescending[r];
-        if (kept >= energy * total * (1.0 - 1e-12))
-            return int(r + 1);
-    }
-    return int(eigenvaluesDescending.size());
-}
-
-bool allRowsEqual(const Eigen::MatrixXd& X)
-{
-    const double scale = 1.0 + X.cwiseAbs().maxCoeff();
-    return (X.rowwise() - X.row(0)).cwiseAbs().maxCoeff() <= 1e-12 * scale;
-}
 
 } // namespace
 
