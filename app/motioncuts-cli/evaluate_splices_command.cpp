@@ -9,6 +9,7 @@
 #include "core/eval/cut_evaluation.h"
 #include "core/eval/splice_builder.h"
 #include "core/io/clip_loader.h"
+#include "core/segment/exact_ncut.h"
 
 #include <algorithm>
 #include <cmath>
@@ -102,6 +103,59 @@ private:
     std::map<std::string, Score> m_scores;
 };
 
+using Objective = ExactNcutParams::Objective;
+
+/// --objective names, in the order given.
+std::vector<Objective> objectiveList(const std::string& text)
+{
+    std::vector<Objective> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (item == "ncut")
+            out.push_back(Objective::NormalizedCut);
+        else if (item == "null")
+            out.push_back(Objective::NullNormalizedCut);
+        else if (item == "excess")
+            out.push_back(Objective::ExcessCut);
+        else if (item == "kkm")
+            out.push_back(Objective::KernelKMeans);
+        else
+            throw UsageError{"--objective takes a comma list of ncut, null, excess, kkm; got " + item};
+    }
+    return out;
+}
+
+const char* objectiveName(Objective o)
+{
+    switch (o) {
+    case Objective::NormalizedCut:
+        return "ncut";
+    case Objective::NullNormalizedCut:
+        return "null-normalised cut";
+    case Objective::ExcessCut:
+        return "excess cut";
+    case Objective::KernelKMeans:
+        return "kernel k-means";
+    }
+    return "?";
+}
+
+/// The engine's exact method with another DP objective: same features, graph and minimum
+/// segment, cuts mapped back to source frame numbers.
+std::vector<int> exactCuts(SegmentationEngine& engine, const Clip& clip, const SegmentationParams& params, Objective objective)
+{
+    const auto features = engine.features(params);
+    const auto W = engine.graph(params);
+    ExactNcutParams solver;
+    solver.objective = objective;
+    solver.minSegmentFrames = std::max(1, int(std::lround(params.minSegmentSeconds * features->fps)));
+    std::vector<int> cuts;
+    for (int cut : ExactNcut::segment(*W, params.k, solver).cuts)
+        cuts.push_back(clip.motion.frameNumber(features->sourceRows[size_t(cut)]));
+    return cuts;
+}
+
 std::string fixed(double v)
 {
     char text[32];
@@ -115,8 +169,8 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
 {
     const Arguments a(args,
                       {"seed", "count", "clips-per-splice", "max-frames", "fade", "window", "min-segment", "sigma-seconds",
-                       "k-rule", "k-threshold", "auto-sigmas"},
-                      {"sweep", "no-baselines", "verbose"});
+                       "k-rule", "k-threshold", "auto-sigmas", "objective"},
+                      {"sweep", "no-baselines", "no-auto", "verbose"});
     if (a.positionals().empty())
         throw UsageError{"evaluate-splices needs at least one subject folder (one ASF and its AMC clips)"};
     const unsigned seed = unsigned(a.integer("seed", 1));
@@ -141,6 +195,9 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
     base.minSegmentSeconds = a.number("min-segment", base.minSegmentSeconds);
     std::vector<double> windows = a.has("window") ? numberList(*a.value("window")) : std::vector<double>{base.featureWindowSeconds};
     const std::vector<double> fixedSigmas = a.has("sigma-seconds") ? numberList(*a.value("sigma-seconds")) : std::vector<double>{5.0, 15.0};
+    // --objective: exact rows for each DP objective (default: the engine's own, through run()).
+    const bool objectiveRows = a.has("objective");
+    const std::vector<Objective> objectives = objectiveRows ? objectiveList(*a.value("objective")) : std::vector<Objective>{};
 
     // Automatic-K variants: the default, or (--sweep) a grid over both rules.
     struct AutoVariant {
@@ -174,6 +231,9 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
             autos.push_back({"auto penalised " + fixed(t), o});
         }
     }
+
+    const std::vector<AutoVariant> noAutos;
+    const std::vector<AutoVariant>& autoRows = a.has("no-auto") ? noAutos : autos;
 
     Table all;
     for (size_t dirIndex = 0; dirIndex < a.positionals().size(); ++dirIndex) {
@@ -230,24 +290,29 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
                 const std::string w = "window " + fixed(window) + " s: ";
                 SegmentationParams p = base;
                 p.featureWindowSeconds = window;
-                if (!a.has("no-baselines"))
+                if (!a.has("no-baselines") || objectiveRows)
                     for (double sigma : fixedSigmas) {
                         SegmentationParams q = p;
                         q.sigmaFrames = sigma * q.workingFps;
                         q.k = trueK;
-                        const std::vector<int> cuts = engine.run(q).cuts;
-                        table[w + "exact, sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(cuts));
-                        if (a.has("verbose")) {
-                            out << "     " << w << "sigma " << sigma << " s K=truth cuts:";
+                        auto report = [&](const std::string& name, const std::vector<int>& cuts) {
+                            table[w + name + ", sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(cuts));
+                            if (!a.has("verbose"))
+                                return;
+                            out << "     " << w << name << " sigma " << sigma << " s K=truth cuts:";
                             for (int c : cuts)
                                 out << ' ' << c;
                             out << " (true:";
                             for (int c : s.cutFrames)
                                 out << ' ' << c;
                             out << ")\n";
-                        }
+                        };
+                        if (!objectiveRows)
+                            report("exact", engine.run(q).cuts);
+                        for (Objective o : objectives)
+                            report(std::string("exact ") + objectiveName(o), exactCuts(engine, *clip, q, o));
                     }
-                for (const AutoVariant& variant : autos) {
+                for (const AutoVariant& variant : autoRows) {
                     SegmentationParams q = p;
                     q.autoSigma = q.autoK = true;
                     const ParameterSuggestion suggestion = suggestParameters(engine, q, {}, variant.options);

@@ -124,9 +124,13 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
     // NullNormalizedCut: the null graph's tables, and per block the largest cross0 (the
     // pruning bound needs an upper bound on the denominator cut0 = cross0(s) + cross0(e)).
     NullTables null;
-    std::vector<double> cross0BlockMax;
-    if constexpr (Obj == Objective::NullNormalizedCut) {
+    std::vector<double> cross0BlockMax, excessBlockMin;
+    if constexpr (Obj == Objective::NullNormalizedCut || Obj == Objective::ExcessCut) {
         null = nullTables(W);
+        excessBlockMin.assign(blocks, kInf);
+        for (int s = 0; s <= n; ++s)
+            excessBlockMin[std::size_t(s / kBlock)] = std::min(excessBlockMin[std::size_t(s / kBlock)],
+                                                               cross[std::size_t(s)] - null.cross0[std::size_t(s)]);
         cross0BlockMax.assign(blocks, 0.0);
         for (int s = 0; s <= n; ++s)
             cross0BlockMax[std::size_t(s / kBlock)] = std::max(cross0BlockMax[std::size_t(s / kBlock)], null.cross0[std::size_t(s)]);
@@ -176,6 +180,8 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
             } else if constexpr (Obj == Objective::NullNormalizedCut) {
                 const double cut0 = null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)];
                 c = cut0 > 0.0 ? std::max(0.0, vol - within) / cut0 : 0.0;
+            } else if constexpr (Obj == Objective::ExcessCut) {
+                c = (vol - within) - (null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)]);
             } else {
                 c = diag - within / double(e - s);
             }
@@ -183,13 +189,15 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
         }
         const int longHi = std::min(sMax, e - b);
         // A long run [s, e) (e - s >= bandwidth): cut = cross(s) + cross(e) exactly.
-        const double cross0E = Obj == Objective::NullNormalizedCut ? null.cross0[std::size_t(e)] : 0.0;
+        const double cross0E = Obj == Objective::NullNormalizedCut || Obj == Objective::ExcessCut ? null.cross0[std::size_t(e)] : 0.0;
         auto longCost = [&](int s) {
             const double cut = cross[std::size_t(s)] + crossE;
             if constexpr (Obj == Objective::NormalizedCut)
                 return cut / std::max(De - D[std::size_t(s)], kTinyVolume);
             else if constexpr (Obj == Objective::NullNormalizedCut)
                 return cut / std::max(null.cross0[std::size_t(s)] + cross0E, kTinyVolume);
+            else if constexpr (Obj == Objective::ExcessCut)
+                return (cross[std::size_t(s)] - null.cross0[std::size_t(s)]) + (crossE - cross0E);
             else
                 return (diagE - diagPrefix[std::size_t(s)]) - (De - D[std::size_t(s)] - cut) / double(e - s);
         };
@@ -246,7 +254,11 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
                     // Lower bound over the block: F >= block min, cross(s) >= block min and the
                     // denominator <= its block maximum (Ncut: vol(s, e) <= vol(bs, e); null cut:
                     // cross0(s) <= block max). Kernel k-means has no such bound: scan every block.
-                    if constexpr (Obj != Objective::KernelKMeans) {
+                    if constexpr (Obj == Objective::ExcessCut) {
+                        // cost = (cross - cross0)(s) + const: bounded by the block minimum.
+                        if (!(prevBlockMin[block] + excessBlockMin[std::size_t(block)] + (crossE - cross0E) < best))
+                            continue;
+                    } else if constexpr (Obj != Objective::KernelKMeans) {
                         const double denominator = Obj == Objective::NormalizedCut
                             ? De - D[std::size_t(bs)]
                             : cross0BlockMax[std::size_t(block)] + cross0E;
@@ -321,6 +333,8 @@ ExactNcutSolution ExactNcut::solve(const BandedMatrix& W, int k, const ExactNcut
         return solveWith<Objective::NormalizedCut>(W, k, params, progress);
     case Objective::NullNormalizedCut:
         return solveWith<Objective::NullNormalizedCut>(W, k, params, progress);
+    case Objective::ExcessCut:
+        return solveWith<Objective::ExcessCut>(W, k, params, progress);
     case Objective::KernelKMeans:
         return solveWith<Objective::KernelKMeans>(W, k, params, progress);
     }

@@ -22,6 +22,11 @@ struct ExactNcutParams {
         /// ratio of its boundary weight to what a featureless clip would give: 1 per segment
         /// under the null whatever the sizes, so no preference for balanced segments.
         NullNormalizedCut,
+        /// sum_k [ cut(A_k) - cut0(A_k) ] with the null graph above: minus the modularity of
+        /// the partition against that null. Between runs of at least the bandwidth each
+        /// boundary c costs 2 (cross(c) - cross0(c)), independent of the two segments' sizes;
+        /// 0 for every partition under the null.
+        ExcessCut,
         /// sum_k [ sum_{i in A_k} W_ii - assoc(A_k, A_k) / |A_k| ]: contiguous kernel k-means
         /// (within-segment scatter in W's feature space).
         KernelKMeans,
@@ -59,7 +64,7 @@ struct ExactNcutSolution {
 /// skipping blocks that cannot beat the best candidate: pruning never changes the optimum.
 /// Memory O(K * N); time O(K * N * bandwidth) plus the unpruned part of O(K * N^2).
 /// ExactNcutParams::objective selects another per-segment cost from the same prefix tables;
-/// NullNormalizedCut keeps the block pruning (with its own valid bound), KernelKMeans scans
+/// NullNormalizedCut and ExcessCut keep the block pruning (with their own valid bounds), KernelKMeans scans
 /// every start (O(K * N^2)).
 class ExactNcut {
 public:

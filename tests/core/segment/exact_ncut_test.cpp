@@ -209,7 +209,7 @@ TEST(ExactNcut, RejectsImpossibleRequests)
 }
 
 using Objective = ExactNcutParams::Objective;
-constexpr Objective kNewObjectives[] = {Objective::NullNormalizedCut, Objective::KernelKMeans};
+constexpr Objective kNewObjectives[] = {Objective::NullNormalizedCut, Objective::ExcessCut, Objective::KernelKMeans};
 
 // The objectives from their definitions, on the dense matrix: the null graph is
 // W0(i, j) = m(|i - j|) with m(d) the mean of W's d-th diagonal, kept within the band.
@@ -253,6 +253,8 @@ struct DenseObjective {
         }
         if (objective == Objective::NullNormalizedCut)
             return cut0 > 0.0 ? cut / cut0 : 0.0;
+        if (objective == Objective::ExcessCut)
+            return cut - cut0;
         return diag - assoc / double(e - s);
     }
     double value(const std::vector<int>& cuts) const
