@@ -132,7 +132,7 @@ const char* objectiveName(Objective o)
     case Objective::NormalizedCut:
         return "ncut";
     case Objective::NullNormalizedCut:
-        return "null-normalised cut";
+        return "null-norm cut";
     case Objective::ExcessCut:
         return "excess cut";
     case Objective::KernelKMeans:
