@@ -20,7 +20,8 @@ commands:
   segment CLIP.amc [--sigma S] [--k K] [--method spectral|exact|pca|ppca|gmm] [--auto]
           [--features NAME] [--window S] [--fps F] [--asf FILE] --out cuts.csv|cuts.json
   evaluate --gt FILE [--trial 86_01] [--sweep-sigma] CLIP.amc...
-  evaluate-splices [--seed S] [--count N] [--clips-per-splice M|A-B] [--window S,...] [--sweep] DIR...
+  evaluate-splices [--seed S] [--count N] [--clips-per-splice M|A-B] [--window S,...] [--sweep]
+                   [--objective ncut,null,excess,kkm] [--no-auto] DIR...
   batch DIR --out DIR [--jobs N]
   bench [CLIP.amc]
   make-demo --out DIR
