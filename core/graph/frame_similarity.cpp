@@ -18,28 +18,42 @@ void checkProgress(const ProgressCallback& progress, double fraction)
 
 // Fills the upper band of `band` with squared distances ||f_i - f_j||^2 using
 // ||a-b||^2 = |a|^2 + |b|^2 - 2 a.b, one GEMM per block of rows (in double).
+//
+// Each block is first shifted by the mean of the frames it touches: distances do not change,
+// and the frames of one block, being close in time, get small coordinates, which keeps the
+// cancellation in |a|^2 + |b|^2 - 2 a.b small. (A float GEMM was measured too: 80 instead of
+// 104 ms for 86_01 at 120 fps, but w off by up to ~25 float ulps on random-walk data, so the
+// GEMM stays in double.)
 void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, const ProgressCallback& progress)
 {
     const int n = band.size();
     const int m = band.bandwidth();
     if (m == 0)
         return;
-    const Eigen::VectorXd norms = x.rowwise().squaredNorm();
     // Block height trades GEMM efficiency (wasted columns: B of B + m) against size.
     const int blockRows = std::clamp(m, 32, 256);
+    Eigen::MatrixXd local;
     Eigen::MatrixXd gram;
+    Eigen::VectorXd norms;
     for (int r0 = 0; r0 < n; r0 += blockRows) {
         const int rows = std::min(blockRows, n - r0);
         const int cols = std::min(n, r0 + rows + m) - r0;
-        gram.noalias() = x.middleRows(r0, rows) * x.middleRows(r0, cols).transpose();
+        const auto frames = x.middleRows(r0, cols);
+        local = frames.rowwise() - frames.colwise().mean();
+        norms = local.rowwise().squaredNorm();
+        // cols x rows, so that one frame's products with the later frames are contiguous.
+        gram.noalias() = local * local.topRows(rows).transpose();
         for (int r = 0; r < rows; ++r) {
             const int i = r0 + r;
-            float* row = band.upperRow(i);
             const int last = std::min(m, n - 1 - i);
-            for (int o = 1; o <= last; ++o) {
-                const double d2 = norms[i] + norms[i + o] - 2.0 * gram(r, r + o);
-                row[o] = float(std::max(d2, 0.0)); // rounding can make d2 slightly negative
-            }
+            if (last < 1)
+                continue;
+            // Rounding can make d2 slightly negative.
+            Eigen::Map<Eigen::ArrayXf>(band.upperRow(i) + 1, last) =
+                (norms.segment(r + 1, last).array() + norms[r]
+                 - 2.0 * gram.col(r).segment(r + 1, last).array())
+                    .cwiseMax(0.0)
+                    .cast<float>();
         }
         checkProgress(progress, 0.8 * double(r0 + rows) / double(n));
     }
@@ -55,13 +69,19 @@ double medianSquaredDistance(const BandedMatrix& band)
     const std::size_t step = std::max<std::size_t>(1, total / 200000);
     std::vector<float> samples;
     samples.reserve(total / step + 1);
-    std::size_t counter = 0;
+    // Every step-th stored entry in row order. Counting down instead of counter % step: a
+    // 64-bit division per entry was a fifth of FrameSimilarity::compute.
+    std::size_t untilNext = 0;
     for (int i = 0; i < n; ++i) {
         const float* row = band.upperRow(i);
         const int last = std::min(m, n - 1 - i);
-        for (int o = 1; o <= last; ++o, ++counter)
-            if (counter % step == 0)
+        for (int o = 1; o <= last; ++o) {
+            if (untilNext == 0) {
                 samples.push_back(row[o]);
+                untilNext = step;
+            }
+            --untilNext;
+        }
     }
     if (samples.empty())
         return 0.0;
@@ -159,9 +179,11 @@ FrameSimilarity FrameSimilarity::compute(const Eigen::MatrixXd& features, int ma
             const double hi = result.localScales[std::size_t(i)];
             for (int o = 1; o <= last; ++o)
                 row[o] = float(std::exp(-double(row[o]) / (2.0 * hi * result.localScales[std::size_t(i + o)])));
-        } else {
-            for (int o = 1; o <= last; ++o)
-                row[o] = float(std::exp(double(row[o]) * globalFactor));
+        } else if (last > 0) {
+            // Eigen's vectorised float exp (a few ulps; w is stored in float anyway): the
+            // scalar double exp was about half of this function's time.
+            auto entries = Eigen::Map<Eigen::ArrayXf>(row + 1, last);
+            entries = (entries * float(globalFactor)).exp();
         }
         if ((i & 1023) == 1023)
             checkProgress(progress, 0.8 + 0.2 * double(i) / double(n));

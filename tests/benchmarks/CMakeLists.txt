@@ -22,3 +22,6 @@ endif()
 motioncuts_add_benchmark(segment_benchmark SOURCES segment_benchmark.cpp LIBS motioncuts::core_segment)
 motioncuts_add_benchmark(baseline_benchmark SOURCES baseline_benchmark.cpp
   LIBS motioncuts::core_segment motioncuts::core_features motioncuts::core_io)
+# Feature extraction and its PCA on 86_01 at 30 and 120 fps.
+motioncuts_add_benchmark(feature_benchmark SOURCES feature_benchmark.cpp
+  LIBS motioncuts::core_features motioncuts::core_io)
