@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `bench`: per-stage and end-to-end timings (medians of repeated runs) of the pipeline on a
-// clip, or on a long clip spliced from several clips of one subject (--splice).
+// clip, or on a long clip spliced from several clips of one subject (--splice). With
+// --write-splice FILE.amc the splice is also written as an AMC (its ASF beside it, same stem),
+// so that a whole `motioncuts-cli segment` process can be measured on it (/usr/bin/time -v).
 #include "arguments.h"
 #include "clip_options.h"
 #include "command.h"
@@ -10,6 +12,7 @@
 #include "core/graph/frame_similarity.h"
 #include "core/graph/motion_similarity_graph.h"
 #include "core/io/amc_reader.h"
+#include "core/io/amc_writer.h"
 #include "core/io/asf_reader.h"
 #include "core/io/clip_loader.h"
 #include "core/segment/exact_ncut.h"
@@ -79,7 +82,7 @@ Clip splice(const std::vector<fs::path>& amcs, int frames, double fps)
 
 int runBench(const std::vector<std::string>& args, std::ostream& out)
 {
-    const Arguments a(args, {"asf", "fps", "working-fps", "sigma", "sigma-seconds", "k", "repeats", "splice", "frames", "features"},
+    const Arguments a(args, {"asf", "fps", "working-fps", "sigma", "sigma-seconds", "k", "repeats", "splice", "frames", "features", "write-splice"},
                       {"baselines"});
     SegmentationParams params;
     params.workingFps = a.number("working-fps", 30.0);
@@ -106,6 +109,12 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
         if (amcs.empty())
             throw std::runtime_error(*dir + ": no .amc files to splice");
         clip = splice(amcs, a.integer("frames", 60000), fps);
+        if (const auto path = a.value("write-splice")) {
+            const fs::path amc = *path;
+            AmcWriter::write(amc, clip, 0, clip.motion.frameCount() - 1, WriteOptions{true});
+            AmcWriter::copyAsf(fs::path(amc).replace_extension(".asf"), clip, WriteOptions{true});
+            out << "wrote " << amc.string() << " (" << clip.motion.frameCount() << " frames)\n";
+        }
     } else {
         if (a.positionals().size() != 1)
             throw UsageError{"bench takes one CLIP.amc, or --splice DIR --frames N"};
@@ -134,6 +143,7 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
     row("forward kinematics (all)", medianMs(repeats, [&] { (void)fk.computeAll(clip.motion); }));
     FeatureOptions featureOptions;
     featureOptions.workingFps = params.workingFps;
+    featureOptions.windowSeconds = params.featureWindowSeconds; // as the engine does
     if (params.featureSet == FeatureSet::Windowed || params.featureSet == FeatureSet::JointAngles) {
         featureOptions.reducedEnergy = 0.99;
         featureOptions.maxReducedDimension = 48;
