@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "core/engine/segmentation_engine.h"
 
+#include "core/engine/memory_estimate.h"
 #include "core/engine/parameter_suggestion.h"
 #include "core/features/feature_extractor.h"
 #include "core/graph/frame_similarity.h"
@@ -14,6 +15,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -24,7 +26,7 @@ namespace motioncuts {
 namespace {
 
 /// Entries of t = exp(-|i-j|/sigma) below this are dropped from W (see MotionSimilarityGraph).
-constexpr double kTemporalTolerance = 1e-4;
+constexpr double kTemporalTolerance = kGraphTemporalTolerance;
 
 /// Identifies a feature matrix: the set, the working rate and the summary window.
 using FeatureKey = std::tuple<FeatureSet, double, double>;
@@ -69,8 +71,124 @@ void validate(const SegmentationParams& params)
         throw std::invalid_argument("K must be at least 1, got " + std::to_string(params.k));
     if (!(params.featureWindowSeconds > 0.0) || !std::isfinite(params.featureWindowSeconds))
         throw std::invalid_argument("feature window must be a positive number of seconds");
-    if (!(params.minSegmentSeconds >= 0.0))
-        throw std::invalid_argument("minimum segment duration must be >= 0 s");
+    if (!(params.minSegmentSeconds >= 0.0) || !std::isfinite(params.minSegmentSeconds))
+        throw std::invalid_argument("minimum segment duration must be a finite number of seconds >= 0");
+}
+
+bool isNcutMethod(Method method) { return method == Method::Exact || method == Method::Spectral; }
+
+std::string secondsText(double seconds)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f s", seconds);
+    return text;
+}
+
+/// A fixed K must fit the clip: at most one segment per working frame (GMM: one frame per
+/// component), and for the ncut solvers K segments of the minimum duration.
+void requireKFits(const SegmentationParams& params, int n, int minSegmentFrames, double fps)
+{
+    if (params.method == Method::Pca || params.method == Method::Ppca)
+        return; // K is not an input of the online baselines
+    if (params.k > n)
+        throw std::invalid_argument("K = " + std::to_string(params.k) + " is more than the clip's " + std::to_string(n)
+                                    + " working frames at " + std::to_string(int(std::lround(fps)))
+                                    + " fps; lower K or raise the working rate");
+    if (isNcutMethod(params.method) && params.k > 1 && int64_t(params.k) * minSegmentFrames > n)
+        throw std::invalid_argument("K = " + std::to_string(params.k) + " segments of at least "
+                                    + secondsText(params.minSegmentSeconds) + " do not fit in a "
+                                    + secondsText(n / fps) + " clip; lower K or the minimum segment duration");
+}
+
+/// True when every working frame has the same feature vector (no columns left after
+/// standardising, or all rows equal): nothing to segment, and w would be 1 everywhere.
+bool featuresAreConstant(const FeatureMatrix& f)
+{
+    if (f.frameCount() < 2 || f.dimension() == 0)
+        return true;
+    const Eigen::ArrayXd spread = f.values.colwise().maxCoeff().array() - f.values.colwise().minCoeff().array();
+    return !(spread.maxCoeff() > 0.0);
+}
+
+/// True when W has at least one positive entry off the diagonal (an edge between two frames).
+bool hasEdges(const BandedMatrix& W)
+{
+    for (int i = 0; i < W.size(); ++i) {
+        const float* row = W.upperRow(i);
+        const int last = std::min(W.bandwidth(), W.size() - 1 - i);
+        for (int o = 1; o <= last; ++o)
+            if (row[o] > 0.0f)
+                return true;
+    }
+    return false;
+}
+
+/// One segment covering the whole clip.
+void setSingleSegment(SegmentationResult& result)
+{
+    result.cuts.clear();
+    result.labels = {0};
+    result.ncutValue = 0.0;
+}
+
+/// Runs result.params.method on the features / W and maps the cuts to source frame numbers.
+void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatrix& features, const BandedMatrix& W,
+                 int minSegmentFrames, const ProgressCallback& progress)
+{
+    const SegmentationParams& params = result.params;
+    Segmentation segmentation;
+    switch (params.method) {
+    case Method::Exact: {
+        ExactNcutParams p;
+        p.minSegmentFrames = minSegmentFrames;
+        segmentation = ExactNcut::segment(W, params.k, p, progress);
+        break;
+    }
+    case Method::Spectral: {
+        SpectralNcutParams p;
+        p.minSegmentFrames = minSegmentFrames;
+        segmentation = SpectralNcut::segment(W, params.k, p, progress);
+        break;
+    }
+    case Method::Pca:
+        segmentation = PcaSegmenter::segment(features.values, features.fps, {}, progress);
+        break;
+    case Method::Ppca:
+        segmentation = PpcaSegmenter::segment(features.values, features.fps, {}, progress);
+        break;
+    case Method::Gmm:
+        segmentation = GmmSegmenter::segment(features.values, features.fps, params.k, {}, progress);
+        break;
+    }
+    if (segmentation.status == SegmentationStatus::Cancelled)
+        throw OperationCancelled{};
+
+    // The solvers promise strictly increasing cuts inside the clip and one label per segment;
+    // a broken promise is a bug to surface, not a result to show.
+    const int n = features.frameCount();
+    for (size_t c = 0; c < segmentation.cuts.size(); ++c)
+        if (segmentation.cuts[c] <= (c ? segmentation.cuts[c - 1] : 0) || segmentation.cuts[c] >= n)
+            throw std::logic_error(std::string(methodName(params.method)) + " returned invalid cuts (cut "
+                                   + std::to_string(segmentation.cuts[c]) + " of " + std::to_string(n) + " frames)");
+    if (segmentation.labels.size() != segmentation.cuts.size() + 1)
+        throw std::logic_error(std::string(methodName(params.method)) + " returned "
+                               + std::to_string(segmentation.labels.size()) + " labels for "
+                               + std::to_string(segmentation.cuts.size() + 1) + " segments");
+
+    if (!std::isfinite(segmentation.ncutValue))
+        segmentation.ncutValue = contiguousNcutValue(W, segmentation.cuts);
+    result.status = segmentation.status;
+    if (!std::isfinite(segmentation.ncutValue)) {
+        result.status = SegmentationStatus::Degenerate;
+        segmentation.warnings.push_back("the Ncut value of this segmentation is not finite (a segment without association)");
+        segmentation.ncutValue = 0.0;
+    }
+    result.labels = segmentation.labels;
+    result.ncutValue = segmentation.ncutValue;
+    result.warnings.insert(result.warnings.end(), segmentation.warnings.begin(), segmentation.warnings.end());
+    result.cuts.reserve(segmentation.cuts.size());
+    for (int cut : segmentation.cuts)
+        result.cuts.push_back(clip.motion.frameNumber(features.sourceRows[size_t(cut)]));
 }
 
 } // namespace
@@ -97,6 +215,12 @@ std::shared_ptr<const FeatureMatrix> SegmentationEngine::features(const Segmenta
     std::lock_guard lock(m_mutex);
     const FeatureKey key = featureKey(params);
     auto& slot = m_cache->features[key];
+    if (!slot && m_clip->motion.frameCount() > 0) {
+        // Refuse a clip whose features alone would not fit, before extracting them.
+        MemoryEstimate estimate = estimateSegmentationMemory(*m_clip, params);
+        estimate.featureKeptBytes = estimate.similarityBytes = estimate.graphBytes = estimate.solverBytes = 0;
+        requireWithinBudget(estimate, params.memoryBudgetBytes);
+    }
     if (!slot)
         slot = std::make_shared<const FeatureMatrix>(FeatureExtractor::extract(
             *m_clip, params.featureSet, featureOptionsFor(params), progress));
@@ -114,10 +238,25 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graph(const Segmentation
     const auto featureMatrix = features(params, subRange(progress, 0.0, 0.4));
     const int n = featureMatrix->frameCount();
     const int band = MotionSimilarityGraph::bandFor(params.sigmaFrames, kTemporalTolerance, n);
+    // Memory budget: the frame similarity and W for this band (and the solver after them)
+    // must fit before either is allocated.
+    const int budgetK = std::max(1, params.autoK ? SuggestionOptions{}.maxK : params.k);
+    const MemoryEstimate needed =
+        estimateMemory(n, featureMatrix->dimension(), params.featureSet, band, params.method, budgetK);
+    requireWithinBudget(needed, params.memoryBudgetBytes);
     auto& similarity = m_cache->similarity[featureKey(params)];
     if (!similarity || similarity->maxOffset() < band) {
         // Grow generously: dragging sigma upwards should not recompute w at every step.
-        const int offset = std::min(std::max(n - 1, 0), std::max(band, similarity ? 2 * similarity->maxOffset() : band));
+        int offset = std::min(std::max(n - 1, 0), std::max(band, similarity ? 2 * similarity->maxOffset() : band));
+        // ... unless the larger band (next to the old one, alive until replaced) breaks the budget.
+        const std::size_t oldBytes = similarity ? similarity->w.memoryBytes() : 0;
+        const std::size_t rest = needed.featureKeptBytes + needed.graphBytes + needed.solverBytes;
+        const MemoryEstimate generous =
+            estimateMemory(n, featureMatrix->dimension(), params.featureSet, offset, params.method, budgetK);
+        if (rest + generous.similarityBytes + oldBytes > params.memoryBudgetBytes)
+            offset = band;
+        if (rest + needed.similarityBytes + oldBytes > params.memoryBudgetBytes)
+            similarity.reset(); // drop the old band first rather than hold both
         similarity = std::make_shared<const FrameSimilarity>(
             FrameSimilarity::compute(featureMatrix->values, offset, {}, subRange(progress, 0.4, 0.9)));
     }
@@ -155,67 +294,88 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
     validate(requested);
     const auto started = std::chrono::steady_clock::now();
     std::lock_guard lock(m_mutex);
+    if (m_clip->motion.frameCount() == 0)
+        throw std::invalid_argument("the clip has no frames: nothing to segment");
+    // Refuse before allocating anything proportional to the clip (never swap the machine).
+    requireWithinBudget(estimateSegmentationMemory(*m_clip, requested), requested.memoryBudgetBytes);
     SegmentationResult result;
     result.params = requested;
     try {
         const auto featureMatrix = features(requested, subRange(progress, 0.0, 0.3));
         const int n = featureMatrix->frameCount();
+        const double fps = featureMatrix->fps;
         SegmentationParams& params = result.params;
+        const bool ncut = isNcutMethod(params.method);
+        const int minSegmentFrames = std::max(1, int(std::lround(params.minSegmentSeconds * fps)));
 
-        if (params.autoSigma || params.autoK) {
-            const ParameterSuggestion suggestion =
-                suggestParameters(*this, params, subRange(progress, 0.3, 0.7));
-            if (params.autoSigma)
-                params.sigmaFrames = suggestion.sigmaFrames;
+        // A fixed K that cannot fit is the caller's error, reported before any search.
+        if (!params.autoK)
+            requireKFits(params, n, minSegmentFrames, fps);
+
+        if (featuresAreConstant(*featureMatrix)) {
+            // No feature varies (a single frame, or a clip that never moves): every frame is
+            // alike and w = 1 everywhere, so any cut would be arbitrary.
+            result.status = SegmentationStatus::Degenerate;
+            result.warnings.push_back("all " + std::to_string(n) + " working frames have the same features"
+                                      + " (the clip does not move): nothing to segment, the result is one segment");
+            setSingleSegment(result);
             if (params.autoK)
-                params.k = suggestion.k;
-        }
-        if (params.k > n)
-            throw std::invalid_argument("K = " + std::to_string(params.k) + " is more than the clip's "
-                                        + std::to_string(n) + " working frames");
-        const int minSegmentFrames = std::max(1, int(std::lround(params.minSegmentSeconds * featureMatrix->fps)));
-        if (int64_t(params.k) * minSegmentFrames > n)
-            throw std::invalid_argument("K = " + std::to_string(params.k) + " segments of at least "
-                                        + std::to_string(params.minSegmentSeconds) + " s do not fit in a "
-                                        + std::to_string(n / featureMatrix->fps) + " s clip");
+                params.k = 1;
+            if (params.autoSigma)
+                params.sigmaFrames = SuggestionOptions{}.sigmaSeconds.front() * fps;
+        } else {
+            if (params.autoSigma || params.autoK) {
+                // Room for fewer than two segments of the minimum duration: K is 1.
+                const bool roomForTwo = n / minSegmentFrames >= 2;
+                if (params.autoK && !roomForTwo) {
+                    params.autoK = false;
+                    params.k = 1;
+                    result.warnings.push_back("automatic K: the clip (" + secondsText(n / fps)
+                                              + ") is too short for two segments of at least "
+                                              + secondsText(params.minSegmentSeconds) + "; K = 1");
+                }
+                if (params.autoSigma && n < minSegmentFrames) {
+                    // Too short for the suggestion's ncut solve; sigma only weighs a 1-segment result.
+                    params.autoSigma = false;
+                    params.sigmaFrames = SuggestionOptions{}.sigmaSeconds.front() * fps;
+                }
+                if (params.autoSigma || params.autoK) {
+                    const ParameterSuggestion suggestion =
+                        suggestParameters(*this, params, subRange(progress, 0.3, 0.7));
+                    if (params.autoSigma)
+                        params.sigmaFrames = suggestion.sigmaFrames;
+                    if (params.autoK)
+                        params.k = suggestion.k;
+                }
+                params.autoSigma = requested.autoSigma;
+                params.autoK = requested.autoK;
+                SegmentationParams fixed = params;
+                fixed.autoK = false;
+                requireKFits(fixed, n, minSegmentFrames, fps);
+            }
 
-        const auto W = graph(params, subRange(progress, 0.3, 0.8));
-        const ProgressCallback solverProgress = subRange(progress, 0.8, 1.0);
-        Segmentation segmentation;
-        switch (params.method) {
-        case Method::Exact: {
-            ExactNcutParams p;
-            p.minSegmentFrames = minSegmentFrames;
-            segmentation = ExactNcut::segment(*W, params.k, p, solverProgress);
-            break;
+            if (ncut && params.k == 1) {
+                // One segment: no cut to search for, and Ncut(V) = 0 by definition.
+                setSingleSegment(result);
+            } else {
+                const auto W = graph(params, subRange(progress, 0.3, 0.8));
+                const bool edgeless = !hasEdges(*W);
+                if (edgeless)
+                    result.warnings.push_back("at sigma = " + std::to_string(params.sigmaFrames)
+                                              + " working frames the graph has no edges between frames"
+                                              + " (exp(-1/sigma) is 0): every partition has Ncut 0; raise sigma");
+                if (ncut && edgeless) {
+                    result.status = SegmentationStatus::Degenerate;
+                    setSingleSegment(result);
+                } else {
+                    segmentWith(result, *m_clip, *featureMatrix, *W, minSegmentFrames, subRange(progress, 0.8, 1.0));
+                }
+            }
         }
-        case Method::Spectral: {
-            SpectralNcutParams p;
-            p.minSegmentFrames = minSegmentFrames;
-            segmentation = SpectralNcut::segment(*W, params.k, p, solverProgress);
-            break;
-        }
-        case Method::Pca:
-            segmentation = PcaSegmenter::segment(featureMatrix->values, featureMatrix->fps, {}, solverProgress);
-            break;
-        case Method::Ppca:
-            segmentation = PpcaSegmenter::segment(featureMatrix->values, featureMatrix->fps, {}, solverProgress);
-            break;
-        case Method::Gmm:
-            segmentation = GmmSegmenter::segment(featureMatrix->values, featureMatrix->fps, params.k, {}, solverProgress);
-            break;
-        }
-        if (segmentation.status != SegmentationStatus::Cancelled && std::isnan(segmentation.ncutValue))
-            segmentation.ncutValue = contiguousNcutValue(*W, segmentation.cuts);
-
-        result.status = segmentation.status;
-        result.labels = segmentation.labels;
-        result.ncutValue = segmentation.ncutValue;
-        result.warnings = segmentation.warnings;
-        result.cuts.reserve(segmentation.cuts.size());
-        for (int cut : segmentation.cuts)
-            result.cuts.push_back(m_clip->motion.frameNumber(featureMatrix->sourceRows[size_t(cut)]));
     } catch (const OperationCancelled&) {
+        result.status = SegmentationStatus::Cancelled;
+    }
+    if (result.status == SegmentationStatus::Cancelled) {
         result = SegmentationResult{};
         result.params = requested;
         result.status = SegmentationStatus::Cancelled;

@@ -4,6 +4,8 @@
 #include "core/features/feature_set.h"
 #include "core/segment/method.h"
 
+#include <cstddef>
+
 namespace motioncuts {
 
 /// Everything that decides a segmentation. Times are in working frames unless named
@@ -18,6 +20,10 @@ struct SegmentationParams {
     bool autoK = false;              ///< choose K from the data (k ignored)
     double minSegmentSeconds = 1.0;  ///< shortest segment the ncut solvers may report
     double featureWindowSeconds = 2.0; ///< FeatureSet::Windowed: width of the mean/spread window (chosen on CMU splices, evaluate-splices)
+    /// Bytes a run may use (features, frame similarities, the graph W and the solver's tables,
+    /// estimated before allocating; see memory_estimate.h). A run above it is refused with
+    /// std::invalid_argument instead of swapping the machine. Default 2 GiB.
+    std::size_t memoryBudgetBytes = std::size_t(2) << 30;
 
     double sigmaSeconds() const { return sigmaFrames / workingFps; }
     bool operator==(const SegmentationParams&) const = default;

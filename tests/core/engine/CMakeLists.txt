@@ -1,3 +1,5 @@
 # SPDX-License-Identifier: MIT
 motioncuts_add_test(parameter_suggestion_test SOURCES parameter_suggestion_test.cpp
   LIBS motioncuts::core_engine motioncuts::core_eval)
+motioncuts_add_test(segmentation_engine_test SOURCES segmentation_engine_test.cpp
+  LIBS motioncuts::core_engine motioncuts::core_io)
