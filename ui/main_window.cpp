@@ -165,6 +165,9 @@ MainWindow::~MainWindow()
 {
     m_worker->cancel();
     m_worker->waitForIdle();
+    // QObject deletes children after ~MainWindow has run; the undo stack's clear() then
+    // emits indexChanged into slots of a window that no longer exists (UBSan caught it).
+    m_undo->disconnect(this);
 }
 
 // ---------------------------------------------------------------------------------------

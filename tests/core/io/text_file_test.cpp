@@ -27,7 +27,7 @@ std::string errorOf(const std::string& path)
 TEST(TextFile, ReadsTheWholeFileByteForByte)
 {
     TempDir dir;
-    const std::string content("line 1\r\nline 2\n\xEF\xBB\xBFtail", 24);
+    const std::string content("line 1\r\nline 2\n\xEF\xBB\xBFtail");
     EXPECT_EQ(TextFile::read(dir.write("a.txt", content)), content);
 }
 
