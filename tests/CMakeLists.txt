@@ -11,6 +11,13 @@ target_compile_definitions(motioncuts_test_support INTERFACE
     MOTIONCUTS_DEMO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(motioncuts_test_support INTERFACE GTest::gtest GTest::gtest_main motioncuts::warnings)
 
+# Under AddressSanitizer, Mesa's GL driver is dlclose'd before LeakSanitizer runs, so its
+# allocations show up as leaks from "<unknown module>" that no suppression can name. Tests
+# that create a GL context keep ASan and UBSan but skip the leak check (see tests/ui).
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(MOTIONCUTS_GL_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+
 # motioncuts_add_test(NAME SOURCES a.cpp b.cpp LIBS lib...): one GoogleTest binary,
 # each TEST discovered as its own CTest test.
 function(motioncuts_add_test name)

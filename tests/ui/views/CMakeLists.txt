@@ -26,7 +26,7 @@ else()
            sh -c "echo 'xvfb-run not found: SkeletonView OpenGL test skipped'; [ \"$CI\" = true ] && exit 1; exit 77")
   set_tests_properties(SkeletonViewGl PROPERTIES SKIP_RETURN_CODE 77)
 endif()
-set_tests_properties(SkeletonViewGl PROPERTIES ENVIRONMENT "CI=$ENV{CI};QT_QPA_PLATFORM=xcb" TIMEOUT 120)
+set_tests_properties(SkeletonViewGl PROPERTIES ENVIRONMENT "CI=$ENV{CI};QT_QPA_PLATFORM=xcb;${MOTIONCUTS_GL_TEST_ENVIRONMENT}" TIMEOUT 120)
 
 # Renders every view with synthetic data (and 86_01 when the shared data is there) to PNGs:
 #   view_snapshots /tmp/motioncuts-views     (run under xvfb-run for the 3D view)
