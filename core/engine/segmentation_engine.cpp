@@ -241,8 +241,8 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graph(const Segmentation
     // Memory budget: the frame similarity and W for this band (and the solver after them)
     // must fit before either is allocated.
     const int budgetK = std::max(1, params.autoK ? SuggestionOptions{}.maxK : params.k);
-    const MemoryEstimate needed =
-        estimateMemory(n, featureMatrix->dimension(), params.featureSet, band, params.method, budgetK);
+    MemoryEstimate needed = estimateMemory(n, featureMatrix->dimension(), params.featureSet, band, params.method, budgetK);
+    needed.featureBytes = 0; // extraction is over; only the kept matrix remains
     requireWithinBudget(needed, params.memoryBudgetBytes);
     auto& similarity = m_cache->similarity[featureKey(params)];
     if (!similarity || similarity->maxOffset() < band) {
