@@ -13,6 +13,7 @@
 #include "core/segment/ppca_segmenter.h"
 #include "core/segment/spectral_ncut.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -262,8 +263,12 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graph(const Segmentation
     }
     auto graph = std::make_shared<const BandedMatrix>(
         MotionSimilarityGraph::build(*similarity, params.sigmaFrames, kTemporalTolerance));
-    // Keep only a handful of graphs: each may be tens of MB.
-    if (m_cache->graphs.size() >= 4)
+    // Keep recent graphs for quick back-and-forth on sigma, within ~256 MB in all: at 15,000
+    // working frames one W is ~80 MB, at 1,000 frames ~4 MB. The map is keyed, not ordered
+    // by age, so this drops an arbitrary one: good enough for a cache of a few entries.
+    constexpr std::size_t kGraphCacheBytes = std::size_t(256) << 20;
+    const std::size_t keep = std::clamp<std::size_t>(kGraphCacheBytes / std::max<std::size_t>(1, graph->memoryBytes()), 1, 4);
+    while (!m_cache->graphs.empty() && m_cache->graphs.size() >= keep)
         m_cache->graphs.erase(m_cache->graphs.begin());
     m_cache->graphs.emplace(key, graph);
     return graph;
