@@ -28,6 +28,7 @@ add_library(motioncuts_ui STATIC
     metatypes.h metatypes.cpp
     segmentation_output.h
     segmentation_worker.h segmentation_worker.cpp
+    clip_load_worker.h clip_load_worker.cpp
     cut_document.h cut_document.cpp
     cut_state.h
     move_cut_command.h move_cut_command.cpp

@@ -10,6 +10,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -61,6 +62,19 @@ GroundTruthPanel::GroundTruthPanel(QWidget* parent)
     m_source = new QLabel(tr("No ground truth loaded.\nFile ▸ Load Ground Truth…"));
     m_source->setWordWrap(true);
     layout->addWidget(m_source);
+    // An offer, never applied by itself: animators often want another K than the annotator's.
+    m_useK = new QPushButton;
+    m_useK->setFlat(true);
+    m_useK->setCursor(Qt::PointingHandCursor);
+    m_useK->setStyleSheet(QStringLiteral("QPushButton { color: palette(link); text-align: left; padding: 2px 0; }"
+                                         "QPushButton:hover { text-decoration: underline; }"));
+    m_useK->setToolTip(tr("Re-run the segmentation with as many segments as the ground truth has behaviours (undoable)"));
+    m_useK->hide();
+    layout->addWidget(m_useK);
+    connect(m_useK, &QPushButton::clicked, this, [this] {
+        if (m_suggestedK > 0)
+            emit useKRequested(m_suggestedK);
+    });
 
     auto* form = new QFormLayout;
     m_tolerance = new QDoubleSpinBox;
@@ -146,6 +160,21 @@ void GroundTruthPanel::setCuts(const std::vector<int>& cuts)
 {
     m_cuts = cuts;
     evaluate();
+}
+
+int GroundTruthPanel::segmentCount() const
+{
+    if (!m_truth)
+        return 0;
+    // A plain cuts CSV has no segment rows; its cuts still bound cuts + 1 behaviours.
+    return m_truth->segments.empty() ? int(m_truth->cuts.size()) + 1 : int(m_truth->segments.size());
+}
+
+void GroundTruthPanel::setSuggestedK(int k)
+{
+    m_suggestedK = std::max(0, k);
+    m_useK->setText(tr("Use K = %1 from ground truth").arg(m_suggestedK));
+    m_useK->setVisible(m_suggestedK > 0);
 }
 
 std::vector<int> GroundTruthPanel::groundTruthCuts() const

@@ -12,6 +12,7 @@
 class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
+class QPushButton;
 
 namespace motioncuts {
 
@@ -42,6 +43,12 @@ public:
     void setCuts(const std::vector<int>& cuts);
 
     std::vector<int> groundTruthCuts() const;
+    /// Behaviours in the loaded ground truth (its cuts + 1); 0 without one.
+    int segmentCount() const;
+    /// Offers "Use K = k from ground truth" (a link-style button); 0 hides the offer.
+    void setSuggestedK(int k);
+    int suggestedK() const { return m_suggestedK; }
+    QPushButton* useKButton() const { return m_useK; }
     const std::vector<bool>& cutMatched() const { return m_matched; }
     double precision() const { return m_precision; }
     double recall() const { return m_recall; }
@@ -50,6 +57,8 @@ public:
 signals:
     void evaluationChanged();
     void toleranceChanged(double seconds);
+    /// The user accepted the offered K (the ground truth's segment count).
+    void useKRequested(int k);
 
 private:
     void evaluate();
@@ -64,6 +73,8 @@ private:
     double m_recall = 0.0;
     double m_f1 = 0.0;
     int m_matchedTrue = 0;
+    int m_suggestedK = 0;
+    QPushButton* m_useK = nullptr;
     QLabel* m_source = nullptr;
     QDoubleSpinBox* m_tolerance = nullptr;
     QLabel* m_precisionLabel = nullptr;

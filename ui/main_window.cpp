@@ -5,6 +5,7 @@
 #include "core/io/clip_loader.h"
 #include "core/io/parse_error.h"
 #include "ui/add_cut_command.h"
+#include "ui/clip_load_worker.h"
 #include "ui/cut_document.h"
 #include "ui/error_dialog.h"
 #include "ui/export_dialog.h"
@@ -45,6 +46,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
@@ -64,6 +66,9 @@ namespace motioncuts {
 namespace {
 
 constexpr int StatusTimeout = 6000;
+/// Version of the saved dock layout; bumped when the set of panes changes (2: playback
+/// became a dock), so an older layout is ignored instead of leaving a pane nowhere.
+constexpr int LayoutVersion = 2;
 
 QString frameTime(int frame, int firstFrame, double fps)
 {
@@ -91,6 +96,15 @@ CutState stateFromResult(const SegmentationResult& result)
 
 } // namespace
 
+/// An open request whose clip is still being read, and what to apply once it is ready.
+struct MainWindow::PendingOpen {
+    quint64 jobId = 0;
+    int undoIndex = 0;              ///< undo position of the old clip when the request was made
+    QStringList groundTruthPaths;   ///< asked for while reading; they belong to the new clip
+    std::optional<ProjectFile> project;
+    QString projectPath;
+};
+
 MainWindow::MainWindow(QWidget* parent)
     : MainWindow(Options{}, parent)
 {
@@ -111,6 +125,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     setDockNestingEnabled(true);
 
     m_worker = new SegmentationWorker(this);
+    m_loader = new ClipLoadWorker(this);
     m_document = new CutDocument(this);
     m_undo = new QUndoStack(this);
     m_playback = new PlaybackController(this);
@@ -131,14 +146,15 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     buildActions();
     buildMenus();
 
-    auto* central = new QWidget;
-    auto* centralLayout = new QVBoxLayout(central);
-    centralLayout->setContentsMargins(0, 0, 0, 0);
-    centralLayout->setSpacing(0);
-    centralLayout->addWidget(m_skeleton, 1);
-    centralLayout->addWidget(buildTransport());
-    centralLayout->addWidget(m_timeline);
-    setCentralWidget(central);
+    // Playback is a dock like every other pane, so there is no central widget: the docks
+    // share the whole window and any of them can be moved, floated or closed.
+    m_playbackPane = new QWidget;
+    auto* playbackLayout = new QVBoxLayout(m_playbackPane);
+    playbackLayout->setContentsMargins(0, 0, 0, 0);
+    playbackLayout->setSpacing(0);
+    playbackLayout->addWidget(m_skeleton, 1);
+    playbackLayout->addWidget(buildTransport());
+    playbackLayout->addWidget(m_timeline);
     buildDocks();
 
     m_progress = new QProgressBar;
@@ -148,6 +164,16 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     m_progress->setTextVisible(false);
     m_progress->hide();
     m_jobLabel = new QLabel;
+    m_loadLabel = new QLabel;
+    m_loadLabel->hide();
+    m_loadBusy = new QProgressBar;
+    m_loadBusy->setRange(0, 0); // busy: the readers report no progress
+    m_loadBusy->setMaximumWidth(100);
+    m_loadBusy->setMaximumHeight(14);
+    m_loadBusy->setTextVisible(false);
+    m_loadBusy->hide();
+    statusBar()->addPermanentWidget(m_loadLabel);
+    statusBar()->addPermanentWidget(m_loadBusy);
     statusBar()->addPermanentWidget(m_jobLabel);
     statusBar()->addPermanentWidget(m_progress);
 
@@ -163,6 +189,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
 MainWindow::~MainWindow()
 {
+    m_loader->cancel();
+    m_loader->waitForIdle();
     m_worker->cancel();
     m_worker->waitForIdle();
     // QObject deletes children after ~MainWindow has run; the undo stack's clear() then
@@ -219,6 +247,7 @@ void MainWindow::buildActions()
     m_followRootAction = make(tr("&Follow Root"), QKeySequence(tr("F")), tr("Keep the camera on the skeleton's root"));
     m_followRootAction->setCheckable(true);
     m_followRootAction->setChecked(true);
+    m_resetLayoutAction = make(tr("&Reset Layout"), {}, tr("Put every pane back where it starts"));
 }
 
 void MainWindow::buildMenus()
@@ -263,6 +292,8 @@ void MainWindow::buildMenus()
     m_viewMenu->addAction(m_logScaleAction);
     m_viewMenu->addAction(m_followRootAction);
     m_viewMenu->addSeparator();
+    m_viewMenu->addAction(m_resetLayoutAction);
+    m_viewMenu->addSeparator();
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts);
@@ -297,27 +328,55 @@ void MainWindow::buildMenus()
 
 void MainWindow::buildDocks()
 {
-    auto dock = [this](const QString& title, const QString& name, QWidget* widget, Qt::DockWidgetArea area) {
+    auto dock = [this](const QString& title, const QString& name, QWidget* widget) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name); // saveState() keys the layout by object name
         d->setWidget(widget);
         d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
-        addDockWidget(area, d);
         m_viewMenu->addAction(d->toggleViewAction());
         return d;
     };
-    m_plotDock = dock(tr("Neighbour Similarity"), QStringLiteral("SimilarityDock"), m_plot, Qt::TopDockWidgetArea);
-    m_parametersDock = dock(tr("Parameters"), QStringLiteral("ParametersDock"), m_parameters, Qt::LeftDockWidgetArea);
-    m_groundTruthDock = dock(tr("Ground Truth"), QStringLiteral("GroundTruthDock"), m_groundTruth, Qt::LeftDockWidgetArea);
-    m_heatmapDock = dock(tr("Motion Similarity Graph"), QStringLiteral("HeatmapDock"), m_heatmap, Qt::RightDockWidgetArea);
-    m_segmentsDock = dock(tr("Segments"), QStringLiteral("SegmentsDock"), m_segmentList, Qt::RightDockWidgetArea);
-    splitDockWidget(m_parametersDock, m_groundTruthDock, Qt::Vertical);
-    splitDockWidget(m_heatmapDock, m_segmentsDock, Qt::Vertical);
-    resizeDocks({m_parametersDock, m_heatmapDock}, {330, 440}, Qt::Horizontal);
-    resizeDocks({m_plotDock}, {230}, Qt::Vertical);
-    resizeDocks({m_heatmapDock, m_segmentsDock}, {420, 260}, Qt::Vertical);
+    m_playbackDock = dock(tr("Skeleton Playback"), QStringLiteral("PlaybackDock"), m_playbackPane);
+    m_plotDock = dock(tr("Neighbour Similarity"), QStringLiteral("SimilarityDock"), m_plot);
+    m_parametersDock = dock(tr("Parameters"), QStringLiteral("ParametersDock"), m_parameters);
+    m_groundTruthDock = dock(tr("Ground Truth"), QStringLiteral("GroundTruthDock"), m_groundTruth);
+    m_heatmapDock = dock(tr("Motion Similarity Graph"), QStringLiteral("HeatmapDock"), m_heatmap);
+    m_segmentsDock = dock(tr("Segments"), QStringLiteral("SegmentsDock"), m_segmentList);
+    applyDefaultLayout();
 
     m_segmentList->addToolActions({m_addCutAction, m_mergeAction, m_deleteCutAction, m_renameAction});
+}
+
+void MainWindow::applyDefaultLayout()
+{
+    // The plot spans the top; below it: parameters and ground truth | playback | heatmap and
+    // segments. The playback column takes what the fixed-width side columns leave.
+    setCorner(Qt::TopLeftCorner, Qt::TopDockWidgetArea);
+    setCorner(Qt::TopRightCorner, Qt::TopDockWidgetArea);
+    const QList<QDockWidget*> docks{m_plotDock, m_parametersDock, m_groundTruthDock, m_playbackDock, m_heatmapDock, m_segmentsDock};
+    for (QDockWidget* d : docks) {
+        d->setFloating(false);
+        removeDockWidget(d);
+    }
+    addDockWidget(Qt::TopDockWidgetArea, m_plotDock);
+    addDockWidget(Qt::LeftDockWidgetArea, m_parametersDock);
+    splitDockWidget(m_parametersDock, m_playbackDock, Qt::Horizontal);
+    splitDockWidget(m_parametersDock, m_groundTruthDock, Qt::Vertical);
+    addDockWidget(Qt::RightDockWidgetArea, m_heatmapDock);
+    splitDockWidget(m_heatmapDock, m_segmentsDock, Qt::Vertical);
+    for (QDockWidget* d : docks)
+        d->show();
+    const int side = 330, heatmap = 440;
+    const int playback = std::max(400, width() - side - heatmap);
+    resizeDocks({m_parametersDock, m_playbackDock, m_heatmapDock}, {side, playback, heatmap}, Qt::Horizontal);
+    resizeDocks({m_plotDock}, {230}, Qt::Vertical);
+    resizeDocks({m_heatmapDock, m_segmentsDock}, {420, 260}, Qt::Vertical);
+    resizeDocks({m_parametersDock, m_groundTruthDock}, {420, 260}, Qt::Vertical);
+}
+
+void MainWindow::resetLayout()
+{
+    applyDefaultLayout();
 }
 
 QWidget* MainWindow::buildTransport()
@@ -385,8 +444,23 @@ void MainWindow::connectParts()
         openAny(path);
     });
 
+    connect(m_loader, &ClipLoadWorker::loaded, this, &MainWindow::onClipLoaded);
+    connect(m_loader, &ClipLoadWorker::failed, this, &MainWindow::onClipLoadFailed);
+    connect(m_loader, &ClipLoadWorker::busyChanged, this, [this](bool busy) {
+        m_loadBusy->setVisible(busy);
+        m_loadLabel->setVisible(busy);
+    });
+
     // Segmentation.
-    connect(m_parameters, &ParameterPanel::paramsChanged, this, [this] { requestSegmentation(); });
+    connect(m_parameters, &ParameterPanel::paramsChanged, this, [this] {
+        updateKSuggestion();
+        requestSegmentation();
+    });
+    connect(m_parameters, &ParameterPanel::kChangedByUser, this, [this] {
+        m_kSetByHand = true;
+        updateKSuggestion();
+    });
+    connect(m_groundTruth, &GroundTruthPanel::useKRequested, this, &MainWindow::useGroundTruthK);
     connect(m_rerunAction, &QAction::triggered, this, &MainWindow::requestSegmentation);
     connect(m_worker, &SegmentationWorker::started, this, [this](quint64 jobId) {
         if (jobId != m_worker->latestJobId())
@@ -455,6 +529,7 @@ void MainWindow::connectParts()
     });
     connect(m_logScaleAction, &QAction::toggled, m_heatmap, &MsgHeatmap::setLogScale);
     connect(m_followRootAction, &QAction::toggled, m_skeleton, &SkeletonView::setFollowRoot);
+    connect(m_resetLayoutAction, &QAction::triggered, this, &MainWindow::resetLayout);
 
     // Export.
     connect(m_exporter, &SegmentExporter::finished, this, [this](const ExportReport& report) {
@@ -474,7 +549,8 @@ void MainWindow::restoreSettings()
 {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // A layout saved before playback became a dock has another version and is ignored.
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), LayoutVersion);
     m_groundTruth->setToleranceSeconds(settings.value(QStringLiteral("groundTruth/tolerance"), 1.0).toDouble());
     m_logScaleAction->setChecked(settings.value(QStringLiteral("view/logScale"), false).toBool());
 }
@@ -485,7 +561,7 @@ void MainWindow::saveSettings()
         return;
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/state"), saveState(LayoutVersion));
     settings.setValue(QStringLiteral("groundTruth/tolerance"), m_groundTruth->toleranceSeconds());
     settings.setValue(QStringLiteral("view/logScale"), m_logScaleAction->isChecked());
 }
@@ -509,6 +585,11 @@ bool MainWindow::openAny(const QString& path)
 
 bool MainWindow::openClip(const QString& amcPath, const QString& asfPath)
 {
+    return startOpen(amcPath, asfPath, std::make_unique<PendingOpen>());
+}
+
+bool MainWindow::startOpen(const QString& amcPath, const QString& asfPath, std::unique_ptr<PendingOpen> pending)
+{
     if (!maybeSave())
         return false;
     QString asf = asfPath;
@@ -522,40 +603,76 @@ bool MainWindow::openClip(const QString& amcPath, const QString& asfPath)
             return false;
         }
     }
+    // A newer request supersedes the one still reading (its ground truth belonged to it).
+    pending->undoIndex = m_undo->index();
+    pending->jobId = m_loader->load(QFileInfo(amcPath).absoluteFilePath(), asf);
+    m_pending = std::move(pending);
+    m_loadLabel->setText(tr("Opening %1…").arg(QFileInfo(amcPath).fileName()));
+    statusBar()->showMessage(tr("Reading %1…").arg(QDir::toNativeSeparators(amcPath)), StatusTimeout);
+    return true;
+}
 
-    std::shared_ptr<const Clip> clip;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    try {
-        clip = std::make_shared<const Clip>(loadClip(amcPath.toStdString(), asf.toStdString()));
-        if (clip->motion.frameCount() < 2)
-            throw ParseError(amcPath.toStdString(), 0, 0, "the clip has fewer than two frames");
-        m_skeleton->setClip(clip); // may throw std::invalid_argument: motion does not fit skeleton
-    } catch (const ParseError& error) {
-        QApplication::restoreOverrideCursor();
-        showError(tr("Cannot open %1").arg(QFileInfo(amcPath).fileName()), ErrorDialog::describe(error), ErrorDialog::details(error));
-        if (m_clip)
-            m_skeleton->setClip(m_clip);
-        return false;
-    } catch (const std::exception& error) {
-        QApplication::restoreOverrideCursor();
-        showError(tr("Cannot open %1").arg(QFileInfo(amcPath).fileName()), QString::fromStdString(error.what()));
-        if (m_clip)
-            m_skeleton->setClip(m_clip);
-        return false;
+bool MainWindow::isOpeningClip() const
+{
+    return m_pending != nullptr;
+}
+
+void MainWindow::onClipLoaded(quint64 jobId, const QString& amcPath, std::shared_ptr<const Clip> clip)
+{
+    if (!m_pending || m_pending->jobId != jobId)
+        return;
+    std::unique_ptr<PendingOpen> pending = std::move(m_pending);
+    // The old clip stayed editable while the new one was read: edits made meanwhile get
+    // the same question the request asked.
+    if (m_undo->index() != pending->undoIndex && !maybeSave()) {
+        statusBar()->showMessage(tr("%1 was not opened; your edits are kept.").arg(QFileInfo(amcPath).fileName()), StatusTimeout);
+        return;
     }
-    QApplication::restoreOverrideCursor();
+    try {
+        m_skeleton->setClip(clip); // throws std::invalid_argument: motion does not fit skeleton
+    } catch (const std::exception& error) {
+        const QString text = QString::fromStdString(error.what());
+        showError(tr("Cannot open %1").arg(QFileInfo(amcPath).fileName()), text);
+        m_skeleton->setClip(m_clip);
+        emit clipOpenFailed(amcPath, text);
+        return;
+    }
+    installClip(std::move(clip), amcPath);
+    if (pending->project)
+        applyProject(*pending);
+    for (const QString& path : pending->groundTruthPaths)
+        loadGroundTruthNow(path);
+    updateKSuggestion();
+    emit clipOpened(m_clipPath);
+    requestSegmentation();
+}
 
-    m_clip = clip;
+void MainWindow::onClipLoadFailed(quint64 jobId, const QString& amcPath, const QString& text, const QString& details)
+{
+    if (!m_pending || m_pending->jobId != jobId)
+        return;
+    const std::unique_ptr<PendingOpen> pending = std::move(m_pending);
+    if (!pending->groundTruthPaths.isEmpty())
+        statusBar()->showMessage(tr("The ground truth for %1 was not loaded either.").arg(QFileInfo(amcPath).fileName()), StatusTimeout);
+    showError(tr("Cannot open %1").arg(QFileInfo(amcPath).fileName()), text, details);
+    emit clipOpenFailed(amcPath, text);
+}
+
+void MainWindow::installClip(std::shared_ptr<const Clip> clip, const QString& amcPath)
+{
+    m_clip = std::move(clip);
     m_clipPath = QFileInfo(amcPath).absoluteFilePath();
     m_projectPath.clear();
     m_lastOutput.reset();
     m_firstResultForClip = true;
+    m_keepDocumentOnNextResult = false;
     const Motion& motion = m_clip->motion;
     const int first = motion.firstFrame;
     const int last = motion.frameNumber(motion.frameCount() - 1);
 
     m_worker->setClip(m_clip);
     m_undo->clear();
+    m_undo->setClean();
     m_document->reset(first, last);
     m_playback->setClip(first, last, motion.fps);
     m_plot->setCurve({}, {});
@@ -576,15 +693,18 @@ bool MainWindow::openClip(const QString& amcPath, const QString& asfPath)
                                  .arg(motion.frameCount())
                                  .arg(motion.fps, 0, 'f', 0)
                                  .arg(motion.durationSeconds(), 0, 'f', 1)
-                                 .arg(QFileInfo(asf).fileName()),
+                                 .arg(QFileInfo(QString::fromStdString(m_clip->asfPath)).fileName()),
                              StatusTimeout);
-    emit clipOpened(m_clipPath);
-    requestSegmentation();
-    return true;
 }
 
 bool MainWindow::openGroundTruth(const QString& path)
 {
+    if (m_pending) {
+        // The table names a trial; it is meant for the clip being opened, not the old one.
+        m_pending->groundTruthPaths << path;
+        statusBar()->showMessage(tr("%1 will be loaded when the clip is open.").arg(QFileInfo(path).fileName()), StatusTimeout);
+        return true;
+    }
     const QString trial = m_clip ? trialOf(m_clipPath) : QString();
     try {
         m_groundTruth->load(path, trial);
@@ -597,27 +717,40 @@ bool MainWindow::openGroundTruth(const QString& path)
     }
     m_groundTruthDock->show();
     m_groundTruthDock->raise();
+    updateKSuggestion();
     statusBar()->showMessage(tr("Ground truth %1 loaded (%n cut(s)).", nullptr, int(m_groundTruth->groundTruthCuts().size()))
                                  .arg(QFileInfo(path).fileName()),
                              StatusTimeout);
     return true;
 }
 
+void MainWindow::loadGroundTruthNow(const QString& path)
+{
+    openGroundTruth(path); // m_pending is clear here, so this loads
+}
+
 bool MainWindow::openProject(const QString& path)
 {
-    ProjectFile project;
+    auto pending = std::make_unique<PendingOpen>();
     try {
-        project = ProjectFile::load(path);
+        pending->project = ProjectFile::load(path);
     } catch (const ParseError& error) {
         showError(tr("Cannot open project"), ErrorDialog::describe(error), ErrorDialog::details(error));
         return false;
     }
-    // Parameters first, so the clip's first run already uses them.
+    pending->projectPath = QFileInfo(path).absoluteFilePath();
+    const QString clipPath = pending->project->clipPath;
+    const QString asfPath = pending->project->asfPath;
+    return startOpen(clipPath, asfPath, std::move(pending));
+}
+
+void MainWindow::applyProject(const PendingOpen& pending)
+{
+    const ProjectFile& project = *pending.project;
+    // Parameters before the first run, so it already uses them.
     m_parameters->setParams(project.params);
-    if (!openClip(project.clipPath, project.asfPath))
-        return false;
     if (!project.groundTruthPath.isEmpty())
-        openGroundTruth(project.groundTruthPath);
+        loadGroundTruthNow(project.groundTruthPath);
     m_groundTruth->setToleranceSeconds(project.toleranceSeconds);
     if (!project.cuts.cuts.empty() || !project.cuts.names.isEmpty()) {
         try {
@@ -625,20 +758,19 @@ bool MainWindow::openProject(const QString& path)
         } catch (const std::invalid_argument& error) {
             showError(tr("Project cuts ignored"),
                       tr("The cuts saved in %1 do not fit the clip (%2); the automatic result is shown instead.")
-                          .arg(QFileInfo(path).fileName(), QString::fromStdString(error.what())));
+                          .arg(QFileInfo(pending.projectPath).fileName(), QString::fromStdString(error.what())));
         }
         m_document->setHandEdited(project.handEdited);
-        // The saved cuts win over the automatic run started by openClip().
+        // The saved cuts win over the automatic run started once the clip is open.
         m_firstResultForClip = false;
         m_keepDocumentOnNextResult = true;
     }
-    m_projectPath = QFileInfo(path).absoluteFilePath();
+    m_projectPath = pending.projectPath;
     m_undo->clear();
     m_undo->setClean();
     m_recent->add(m_projectPath);
     updateWindowTitle();
-    statusBar()->showMessage(tr("Project %1 opened.").arg(QFileInfo(path).fileName()), StatusTimeout);
-    return true;
+    statusBar()->showMessage(tr("Project %1 opened.").arg(QFileInfo(m_projectPath).fileName()), StatusTimeout);
 }
 
 bool MainWindow::saveProject(const QString& path)
@@ -772,12 +904,35 @@ void MainWindow::dropEvent(QDropEvent* event)
 void MainWindow::setParams(const SegmentationParams& params)
 {
     m_parameters->setParams(params);
+    updateKSuggestion();
     requestSegmentation();
 }
 
 SegmentationParams MainWindow::params() const
 {
     return m_parameters->params();
+}
+
+bool MainWindow::useGroundTruthK()
+{
+    if (!m_groundTruth->hasGroundTruth())
+        return false;
+    SegmentationParams p = m_parameters->params();
+    p.k = m_groundTruth->segmentCount();
+    p.autoK = false;
+    statusBar()->showMessage(tr("K = %1 from the ground truth.").arg(p.k), StatusTimeout);
+    // The same road as a K typed into the panel: the run's cuts replace the document through
+    // an undoable command, after asking when there are hand edits.
+    setParams(p);
+    return true;
+}
+
+void MainWindow::updateKSuggestion()
+{
+    const SegmentationParams p = m_parameters->params();
+    const int k = m_groundTruth->hasGroundTruth() ? m_groundTruth->segmentCount() : 0;
+    const bool offer = m_clip && k >= 1 && !m_kSetByHand && (p.autoK || p.k != k);
+    m_groundTruth->setSuggestedK(offer ? k : 0);
 }
 
 void MainWindow::requestSegmentation()

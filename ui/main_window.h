@@ -23,6 +23,7 @@ class QUndoStack;
 namespace motioncuts {
 
 struct Clip;
+class ClipLoadWorker;
 class CutDocument;
 class GroundTruthPanel;
 class MsgHeatmap;
@@ -54,11 +55,18 @@ public:
     explicit MainWindow(const Options& options, QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    /// Opens an AMC (finding its ASF beside it, or asking for one). On any reader error shows
-    /// it (file and line) and keeps the current clip. Returns whether the clip was opened.
+    /// Starts opening an AMC (finding its ASF beside it, or asking for one). The clip is read
+    /// on a worker thread; the current clip stays open and editable until the new one is
+    /// ready, then clipOpened() is emitted and the segmentation starts. On a reader error the
+    /// error (file and line) is shown, clipOpenFailed() is emitted and the current clip stays.
+    /// A newer open request supersedes an older one still reading. Returns whether a read was
+    /// started (false: the user kept unsaved edits or chose no skeleton).
     bool openClip(const QString& amcPath, const QString& asfPath = {});
-    /// Loads a ground-truth table or plain cuts CSV for the open clip's trial.
+    /// Loads a ground-truth table or plain cuts CSV for the open clip's trial. While a clip
+    /// is being opened, the table is kept and loaded for the new clip once it is ready.
     bool openGroundTruth(const QString& path);
+    /// Reads the project file now and opens its clip as openClip() does; the project's
+    /// parameters, ground truth and cuts are applied when the clip is ready.
     bool openProject(const QString& path);
     bool saveProject(const QString& path);
     /// Opens whatever `path` is (clip, project, ground truth), by extension.
@@ -67,6 +75,15 @@ public:
     /// Changes the parameters as if typed into the panel (re-runs the segmentation).
     void setParams(const SegmentationParams& params);
     SegmentationParams params() const;
+    /// Sets K to the loaded ground truth's segment count and re-runs, like a K change
+    /// (undoable; asks before replacing hand edits). False when no ground truth is loaded.
+    bool useGroundTruthK();
+    /// Whether the user changed K (or automatic K) in the parameter panel this session;
+    /// from then on the ground truth's K is no longer offered.
+    bool kSetByHand() const { return m_kSetByHand; }
+
+    /// Puts every pane back where a fresh install has it.
+    void resetLayout();
 
     /// The export the dialog would start with these choices (for tests and scripting).
     ExportRequest exportRequest(const QString& folder, bool selectedOnly) const;
@@ -89,6 +106,17 @@ public:
     GroundTruthPanel* groundTruthPanel() const { return m_groundTruth; }
     PlaybackController* playback() const { return m_playback; }
     SegmentExporter* exporter() const { return m_exporter; }
+    ClipLoadWorker* clipLoader() const { return m_loader; }
+    /// True while a clip (or a project's clip) is being read.
+    bool isOpeningClip() const;
+    RecentFiles* recentFiles() const { return m_recent; }
+    QMenu* recentMenu() const { return m_recentMenu; }
+    QDockWidget* playbackDock() const { return m_playbackDock; }
+    QDockWidget* similarityDock() const { return m_plotDock; }
+    QDockWidget* heatmapDock() const { return m_heatmapDock; }
+    QDockWidget* parametersDock() const { return m_parametersDock; }
+    QDockWidget* segmentsDock() const { return m_segmentsDock; }
+    QDockWidget* groundTruthDock() const { return m_groundTruthDock; }
     const SegmentOverlay& overlay() const { return m_overlay; }
     /// Cuts of the newest automatic result shown (before any hand edit), source frames.
     const std::optional<SegmentationOutput>& lastOutput() const { return m_lastOutput; }
@@ -101,6 +129,8 @@ signals:
     void segmentationFailed(quint64 jobId, const QString& message);
     void exportFinished(const motioncuts::ExportReport& report);
     void clipOpened(const QString& path);
+    /// Opening `path` failed; `message` names file and line for reader errors.
+    void clipOpenFailed(const QString& path, const QString& message);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -111,10 +141,20 @@ private:
     void buildActions();
     void buildMenus();
     void buildDocks();
+    void applyDefaultLayout();
     QWidget* buildTransport();
     void connectParts();
     void restoreSettings();
     void saveSettings();
+
+    struct PendingOpen;
+    bool startOpen(const QString& amcPath, const QString& asfPath, std::unique_ptr<PendingOpen> pending);
+    void onClipLoaded(quint64 jobId, const QString& amcPath, std::shared_ptr<const Clip> clip);
+    void onClipLoadFailed(quint64 jobId, const QString& amcPath, const QString& text, const QString& details);
+    void installClip(std::shared_ptr<const Clip> clip, const QString& amcPath);
+    void applyProject(const PendingOpen& pending);
+    void loadGroundTruthNow(const QString& path);
+    void updateKSuggestion();
 
     void requestSegmentation();
     void applyOutput(const SegmentationOutput& output);
@@ -153,6 +193,8 @@ private:
     QString m_clipPath;
     QString m_projectPath;
     std::optional<SegmentationOutput> m_lastOutput;
+    std::unique_ptr<PendingOpen> m_pending; ///< the newest open request still reading
+    bool m_kSetByHand = false;
     bool m_firstResultForClip = true;
     bool m_keepDocumentOnNextResult = false; ///< a project's saved cuts win over the next run
     int m_dragOrigin = 0;
@@ -160,6 +202,7 @@ private:
     int m_currentSegment = 0;
 
     SegmentationWorker* m_worker = nullptr;
+    ClipLoadWorker* m_loader = nullptr;
     CutDocument* m_document = nullptr;
     QUndoStack* m_undo = nullptr;
     PlaybackController* m_playback = nullptr;
@@ -176,6 +219,8 @@ private:
     GroundTruthPanel* m_groundTruth = nullptr;
     RecentFiles* m_recent = nullptr;
 
+    QWidget* m_playbackPane = nullptr; ///< skeleton, transport bar and timeline
+    QDockWidget* m_playbackDock = nullptr;
     QDockWidget* m_plotDock = nullptr;
     QDockWidget* m_heatmapDock = nullptr;
     QDockWidget* m_parametersDock = nullptr;
@@ -185,6 +230,8 @@ private:
     QLabel* m_frameLabel = nullptr;
     QLabel* m_jobLabel = nullptr;
     QProgressBar* m_progress = nullptr;
+    QLabel* m_loadLabel = nullptr;
+    QProgressBar* m_loadBusy = nullptr;
     QComboBox* m_speed = nullptr;
     QToolButton* m_playButton = nullptr;
 
@@ -212,6 +259,7 @@ private:
     QAction* m_slowerAction = nullptr;
     QAction* m_logScaleAction = nullptr;
     QAction* m_followRootAction = nullptr;
+    QAction* m_resetLayoutAction = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
 };

@@ -8,6 +8,7 @@ void registerMetatypes()
     qRegisterMetaType<SegmentationParams>();
     qRegisterMetaType<SegmentationResult>();
     qRegisterMetaType<SegmentationOutput>();
+    qRegisterMetaType<std::shared_ptr<const Clip>>();
 }
 
 } // namespace motioncuts

@@ -6,6 +6,7 @@
 
 #include "core/engine/segmentation_params.h"
 #include "core/engine/segmentation_result.h"
+#include "core/skeleton/clip.h"
 #include "ui/segmentation_output.h"
 
 #include <QMetaType>
@@ -13,6 +14,7 @@
 Q_DECLARE_METATYPE(motioncuts::SegmentationParams)
 Q_DECLARE_METATYPE(motioncuts::SegmentationResult)
 Q_DECLARE_METATYPE(motioncuts::SegmentationOutput)
+Q_DECLARE_METATYPE(std::shared_ptr<const motioncuts::Clip>)
 
 namespace motioncuts {
 

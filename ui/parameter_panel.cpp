@@ -187,8 +187,11 @@ void ParameterPanel::readWidgets()
     p.autoK = m_autoK->isChecked();
     p.minSegmentSeconds = m_minSegment->value();
     const bool different = !(p == m_params);
+    const bool kChanged = p.k != m_params.k || p.autoK != m_params.autoK;
     m_params = p;
     writeWidgets(); // refresh derived fields (seconds, enabled state)
+    if (kChanged)
+        emit kChangedByUser(m_params.k);
     if (different)
         emit paramsChanged(m_params);
 }

@@ -35,6 +35,9 @@ public:
 
 signals:
     void paramsChanged(const motioncuts::SegmentationParams& params);
+    /// The user changed K or automatic K in the panel (emitted before paramsChanged); a
+    /// setParams() call never emits it.
+    void kChangedByUser(int k);
 
 private:
     void readWidgets();

@@ -47,6 +47,10 @@ ResponseBenchmark::ResponseBenchmark(MainWindow* window, int repeats)
         QTextStream(stderr) << "segmentation failed: " << message << '\n';
         QCoreApplication::exit(1);
     });
+    connect(window, &MainWindow::clipOpenFailed, this, [](const QString&, const QString& message) {
+        QTextStream(stderr) << "cannot open the clip: " << message << '\n';
+        QCoreApplication::exit(1);
+    });
     m_startNs = nowNs();
 }
 

@@ -24,6 +24,10 @@ ScreenshotRunner::ScreenshotRunner(MainWindow* window, QString outputPath, int t
         QTextStream(stderr) << "motioncuts: segmentation failed: " << message << '\n';
         QTimer::singleShot(300, this, &ScreenshotRunner::captureAndQuit);
     });
+    connect(window, &MainWindow::clipOpenFailed, this, [this](const QString&, const QString& message) {
+        QTextStream(stderr) << "motioncuts: cannot open the clip: " << message << '\n';
+        QTimer::singleShot(300, this, &ScreenshotRunner::captureAndQuit);
+    });
     QTimer::singleShot(timeoutMs, this, [this] {
         QTextStream(stderr) << "motioncuts: no segmentation result in time; capturing anyway\n";
         captureAndQuit();

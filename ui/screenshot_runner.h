@@ -8,7 +8,8 @@ namespace motioncuts {
 
 class MainWindow;
 
-/// `motioncuts --screenshot FILE`: waits until the window's first segmentation is on screen,
+/// `motioncuts --screenshot FILE`: waits until the clip, read in the background, is open and its
+/// first segmentation is on screen (a failed open is captured as it is shown),
 /// renders the whole window into FILE and quits the application (exit code 0, or 1 when the
 /// segmentation failed, the image could not be written, or nothing arrived in time).
 class ScreenshotRunner : public QObject {

@@ -6,6 +6,7 @@
 #include "core/io/clip_loader.h"
 #include "core/io/ground_truth_reader.h"
 #include "tests/support/shared_data.h"
+#include "ui/clip_load_worker.h"
 #include "ui/cut_document.h"
 #include "ui/ground_truth_panel.h"
 #include "ui/parameter_panel.h"
@@ -19,6 +20,15 @@
 
 #include <QAbstractItemModelTester>
 #include <QAction>
+#include <QCoreApplication>
+#include <QDockWidget>
+#include <QDropEvent>
+#include <QMenu>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QUrl>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -90,6 +100,15 @@ protected:
         QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
         ASSERT_TRUE(window->openClip(shared("cmu/86/86_01.amc")));
         ASSERT_TRUE(applied.wait(120000));
+    }
+
+    /// The status bar's busy indicator for clip reads (a range-less bar) is showing.
+    bool loadIndicatorVisible() const
+    {
+        for (QProgressBar* bar : window->findChildren<QProgressBar*>())
+            if (bar->minimum() == 0 && bar->maximum() == 0 && bar->isVisible())
+                return true;
+        return false;
     }
 
     std::vector<int> directCuts(const SegmentationParams& params)
@@ -226,7 +245,17 @@ TEST_F(MainWindowTest, AMalformedClipShowsFileAndLineAndKeepsTheOpenClip)
         ASSERT_TRUE(file.open(QIODevice::WriteOnly));
         file.write(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 4 5 six\n");
     }
-    EXPECT_FALSE(window->openClip(broken));
+    QSignalSpy failed(window.get(), &MainWindow::clipOpenFailed);
+    QSignalSpy opened(window.get(), &MainWindow::clipOpened);
+    ASSERT_TRUE(window->openClip(broken)); // the read starts in the background
+    EXPECT_TRUE(window->isOpeningClip());
+    EXPECT_TRUE(loadIndicatorVisible());
+    EXPECT_TRUE(dialogs.errors.isEmpty()); // nothing is known before the worker reports
+    ASSERT_TRUE(failed.wait(60000));
+    EXPECT_TRUE(opened.isEmpty());
+    EXPECT_FALSE(window->isOpeningClip());
+    EXPECT_FALSE(loadIndicatorVisible());
+    EXPECT_TRUE(failed.at(0).at(1).toString().contains(QStringLiteral("line 4")));
     ASSERT_EQ(dialogs.errors.size(), 1);
     EXPECT_TRUE(dialogs.errors[0].contains(QStringLiteral("86_99.amc"))) << dialogs.errors[0].toStdString();
     EXPECT_TRUE(dialogs.errors[0].contains(QStringLiteral("line 4"))) << dialogs.errors[0].toStdString();
@@ -354,4 +383,186 @@ TEST_F(MainWindowTest, TheSegmentModelPassesTheTesterWhileEditing)
     EXPECT_EQ(window->segmentModel()->rowCount(), rows + 1);
     window->undoStack()->undo();
     EXPECT_EQ(window->segmentModel()->rowCount(), rows);
+}
+
+TEST_F(MainWindowTest, OpensAClipInTheBackgroundWhileTheOpenOneStaysUsable)
+{
+    const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_09.amc");
+    MOTIONCUTS_REQUIRE_SHARED(path);
+    openClip8601(150, 7);
+    const auto oldClip = window->clip();
+    const std::vector<int> oldCuts = window->document()->cuts();
+
+    QSignalSpy opened(window.get(), &MainWindow::clipOpened);
+    QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+    ASSERT_TRUE(window->openClip(shared("cmu/86/86_09.amc")));
+    EXPECT_TRUE(window->isOpeningClip());
+    EXPECT_TRUE(loadIndicatorVisible());
+    // Until the worker reports (through this thread's event loop) the old clip is untouched
+    // and still plays and edits.
+    EXPECT_EQ(window->clip(), oldClip);
+    EXPECT_TRUE(window->clipPath().endsWith(QStringLiteral("86_01.amc")));
+    window->playback()->seek(oldCuts[0] + 5);
+    EXPECT_EQ(window->playback()->frame(), oldCuts[0] + 5);
+    EXPECT_EQ(window->document()->cuts(), oldCuts);
+
+    ASSERT_TRUE(opened.wait(60000));
+    EXPECT_TRUE(opened.at(0).at(0).toString().endsWith(QStringLiteral("86_09.amc")));
+    EXPECT_NE(window->clip(), oldClip);
+    EXPECT_TRUE(window->clipPath().endsWith(QStringLiteral("86_09.amc")));
+    EXPECT_FALSE(window->isOpeningClip());
+    EXPECT_FALSE(loadIndicatorVisible());
+    EXPECT_EQ(window->clip()->motion.frameCount(), loadClip(path.string()).motion.frameCount());
+    ASSERT_TRUE(applied.wait(120000));
+    EXPECT_EQ(window->document()->cuts(), directCuts(window->params()));
+    EXPECT_TRUE(dialogs.errors.isEmpty());
+}
+
+TEST_F(MainWindowTest, ANewerOpenRequestSupersedesOneStillReading)
+{
+    const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_09.amc");
+    MOTIONCUTS_REQUIRE_SHARED(path);
+    QSignalSpy opened(window.get(), &MainWindow::clipOpened);
+    ASSERT_TRUE(window->openClip(shared("cmu/86/86_09.amc")));
+    const quint64 first = window->clipLoader()->latestJobId();
+    ASSERT_TRUE(window->openClip(shared("cmu/86/86_01.amc")));
+    EXPECT_GT(window->clipLoader()->latestJobId(), first);
+    ASSERT_TRUE(opened.wait(60000));
+    // Both reads have returned and their reports were delivered: only the newer one counts.
+    window->clipLoader()->waitForIdle();
+    QCoreApplication::processEvents();
+    QTest::qWait(100);
+    ASSERT_EQ(opened.size(), 1);
+    EXPECT_TRUE(opened.at(0).at(0).toString().endsWith(QStringLiteral("86_01.amc")));
+    EXPECT_TRUE(window->clipPath().endsWith(QStringLiteral("86_01.amc")));
+}
+
+TEST_F(MainWindowTest, GroundTruthOffersItsKAndUsingItIsAnUndoableRerun)
+{
+    const std::filesystem::path truthPath = motioncuts::test::sharedFile("cmu/86/groundtruth/groundtruth_86_120fps.csv");
+    MOTIONCUTS_REQUIRE_SHARED(truthPath);
+    openClip8601(150, 4);
+    GroundTruthPanel* truth = window->groundTruthPanel();
+    QPushButton* useK = truth->useKButton();
+    EXPECT_FALSE(useK->isVisible()); // nothing to offer without a ground truth
+    ASSERT_TRUE(window->openGroundTruth(shared("cmu/86/groundtruth/groundtruth_86_120fps.csv")));
+    const int k = truth->segmentCount();
+    ASSERT_EQ(k, int(truth->groundTruthCuts().size()) + 1);
+    ASSERT_NE(k, 4);
+    ASSERT_TRUE(useK->isVisible());
+    EXPECT_TRUE(useK->text().contains(QStringLiteral("K = %1").arg(k))) << useK->text().toStdString();
+    EXPECT_EQ(window->params().k, 4); // offered, not applied
+
+    // A hand edit first: taking the ground truth's K must ask before replacing it.
+    const int cut = window->document()->cuts()[0];
+    emit window->timeline()->cutDragFinished(0, cut, cut + 30);
+    const std::vector<int> edited = window->document()->cuts();
+    dialogs.answer = true;
+    QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+    QTest::mouseClick(useK, Qt::LeftButton);
+    ASSERT_TRUE(applied.wait(120000));
+    EXPECT_EQ(dialogs.questions.size(), 1);
+    EXPECT_EQ(window->params().k, k);
+    EXPECT_FALSE(window->params().autoK);
+    EXPECT_EQ(int(window->document()->cuts().size()), k - 1);
+    EXPECT_EQ(window->document()->cuts(), directCuts(window->params()));
+    EXPECT_FALSE(useK->isVisible()); // K already is the ground truth's
+    window->undoStack()->undo();
+    EXPECT_EQ(window->document()->cuts(), edited);
+
+    // Once K is set by hand the offer is gone for the session.
+    window->parameterPanel()->kBox()->setValue(5);
+    EXPECT_TRUE(window->kSetByHand());
+    EXPECT_FALSE(useK->isVisible());
+    EXPECT_EQ(truth->suggestedK(), 0);
+}
+
+TEST_F(MainWindowTest, DroppingAnAmcAndItsGroundTruthOpensBoth)
+{
+    const std::filesystem::path truthPath = motioncuts::test::sharedFile("cmu/86/groundtruth/groundtruth_86_120fps.csv");
+    MOTIONCUTS_REQUIRE_SHARED(truthPath);
+    QMimeData mime;
+    // Ground truth first: the window must still read it for the dropped clip's trial.
+    mime.setUrls({QUrl::fromLocalFile(shared("cmu/86/groundtruth/groundtruth_86_120fps.csv")),
+                  QUrl::fromLocalFile(shared("cmu/86/86_01.amc"))});
+    const QPointF centre = QPointF(window->rect().center());
+    QDragEnterEvent enter(centre.toPoint(), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window.get(), &enter);
+    EXPECT_TRUE(enter.isAccepted());
+
+    QSignalSpy opened(window.get(), &MainWindow::clipOpened);
+    QDropEvent drop(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window.get(), &drop);
+    ASSERT_TRUE(opened.wait(60000));
+    EXPECT_TRUE(window->clipPath().endsWith(QStringLiteral("86_01.amc")));
+    ASSERT_TRUE(window->groundTruthPanel()->hasGroundTruth());
+    EXPECT_EQ(window->groundTruthPanel()->groundTruth()->trial, "86_01");
+    EXPECT_TRUE(dialogs.errors.isEmpty()) << dialogs.errors.join(QLatin1Char('\n')).toStdString();
+}
+
+TEST_F(MainWindowTest, TheRecentFilesMenuListsTheOpenedClipAndReopensIt)
+{
+    const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+    MOTIONCUTS_REQUIRE_SHARED(path);
+    openClip8601(150, 7);
+    const QString clipPath = QDir::toNativeSeparators(window->clipPath());
+    QAction* entry = nullptr;
+    const QList<QAction*> entries = window->recentMenu()->actions();
+    for (QAction* action : entries)
+        if (action->statusTip() == clipPath)
+            entry = action;
+    ASSERT_NE(entry, nullptr);
+    EXPECT_TRUE(entry->text().contains(QStringLiteral("86_01.amc")));
+    EXPECT_EQ(window->recentMenu()->actions().first(), entry); // newest first
+
+    QSignalSpy opened(window.get(), &MainWindow::clipOpened);
+    entry->trigger();
+    ASSERT_TRUE(opened.wait(60000));
+    EXPECT_EQ(QDir::toNativeSeparators(opened.at(0).at(0).toString()), clipPath);
+}
+
+TEST(MainWindowLayoutTest, TheDockLayoutRoundTripsThroughSettings)
+{
+    // A private settings file, so neither the user's nor other tests' layout is touched.
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString organisation = QCoreApplication::organizationName();
+    const QSettings::Format format = QSettings::defaultFormat();
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.path());
+    QCoreApplication::setOrganizationName(QStringLiteral("MotionCutsDockLayoutTest"));
+
+    RecordingDialogs dialogs;
+    MainWindow::Options options;
+    options.restoreSettings = true;
+    options.dialogs = &dialogs;
+    {
+        MainWindow first(options);
+        first.resize(1280, 900);
+        first.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&first));
+        // The default: every pane docked and showing, playback beside the parameters.
+        for (QDockWidget* d : {first.playbackDock(), first.similarityDock(), first.heatmapDock(), first.parametersDock(),
+                               first.segmentsDock(), first.groundTruthDock()}) {
+            EXPECT_TRUE(d->isVisible()) << d->objectName().toStdString();
+            EXPECT_FALSE(d->isFloating()) << d->objectName().toStdString();
+        }
+        EXPECT_EQ(first.dockWidgetArea(first.playbackDock()), Qt::LeftDockWidgetArea);
+        first.addDockWidget(Qt::BottomDockWidgetArea, first.playbackDock());
+        first.segmentsDock()->hide();
+        EXPECT_TRUE(first.close());
+    }
+    {
+        MainWindow second(options);
+        second.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&second));
+        EXPECT_EQ(second.dockWidgetArea(second.playbackDock()), Qt::BottomDockWidgetArea);
+        EXPECT_FALSE(second.segmentsDock()->isVisible());
+        EXPECT_TRUE(second.heatmapDock()->isVisible());
+        second.resetLayout();
+        EXPECT_EQ(second.dockWidgetArea(second.playbackDock()), Qt::LeftDockWidgetArea);
+        EXPECT_TRUE(second.segmentsDock()->isVisible());
+    }
+    QCoreApplication::setOrganizationName(organisation);
+    QSettings::setDefaultFormat(format);
 }
