@@ -18,7 +18,7 @@
 namespace motioncuts {
 
 namespace {
-constexpr double kLeftMargin = 52.0;
+constexpr double kLeftMargin = 64.0;  // value labels ("0.995") plus the rotated axis title
 constexpr double kRightMargin = 12.0;
 constexpr double kTopMargin = 32.0;    // marker strip: ground-truth circles, then cut handles
 constexpr double kBottomMargin = 40.0; // two-line time axis labels
@@ -370,7 +370,9 @@ void SimilarityPlot::drawValueAxis(QPainter& p, const QRectF& plot, double lo, d
     }
     p.drawLine(plot.topLeft(), plot.bottomLeft());
     p.save();
-    p.translate(12, plot.center().y());
+    // Rotated, the glyphs reach `ascent` to the left of the baseline: keep them clear of the
+    // widget edge and of the value labels.
+    p.translate(fm.ascent() + 2, plot.center().y());
     p.rotate(-90);
     const QString label = QStringLiteral("w(i, i+1)");
     p.drawText(QPointF(-fm.horizontalAdvance(label) / 2.0, 0), label);

@@ -116,6 +116,8 @@ int main(int argc, char* argv[])
 
     // Parameters before the clip, so the first run already uses them.
     window.parameterPanel()->setParams(params);
+    // openAny() only starts reading a clip (it opens on a worker); the screenshot runner
+    // waits for clipOpened and the first segmentation, or captures a failed open.
     bool opened = false;
     if (!file.isEmpty())
         opened = window.openAny(file);
