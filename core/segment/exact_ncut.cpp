@@ -2,10 +2,15 @@
 #include "core/segment/exact_ncut.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace motioncuts {
 
@@ -79,6 +84,153 @@ NullTables nullTables(const BandedMatrix& W)
     return t;
 }
 
+// Minimum over i < count of a[i] + b[i] (min a + b), or of a[i] (b null). Min is exact, so
+// the order of the reduction does not matter: the result is the one a scalar loop gives.
+inline double minOfSum(const double* a, const double* b, int count)
+{
+    int i = 0;
+#if defined(__SSE2__)
+    __m128d m0 = _mm_set1_pd(kInf), m1 = m0;
+    for (; i + 4 <= count; i += 4) {
+        m0 = _mm_min_pd(m0, _mm_add_pd(_mm_loadu_pd(a + i), _mm_loadu_pd(b + i)));
+        m1 = _mm_min_pd(m1, _mm_add_pd(_mm_loadu_pd(a + i + 2), _mm_loadu_pd(b + i + 2)));
+    }
+    m0 = _mm_min_pd(m0, m1);
+    double m = std::min(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
+#else
+    double m = kInf;
+#endif
+    for (; i < count; ++i)
+        m = std::min(m, a[i] + b[i]);
+    return m;
+}
+
+inline double minOf(const double* a, int count)
+{
+    int i = 0;
+#if defined(__SSE2__)
+    __m128d m0 = _mm_set1_pd(kInf), m1 = m0;
+    for (; i + 4 <= count; i += 4) {
+        m0 = _mm_min_pd(m0, _mm_loadu_pd(a + i));
+        m1 = _mm_min_pd(m1, _mm_loadu_pd(a + i + 2));
+    }
+    m0 = _mm_min_pd(m0, m1);
+    double m = std::min(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
+#else
+    double m = kInf;
+#endif
+    for (; i < count; ++i)
+        m = std::min(m, a[i]);
+    return m;
+}
+
+/// Columns of W's upper band (entries above the diagonal), a tile of kTile consecutive columns
+/// at a time: reading W column by column costs a cache line (and often a TLB entry) per
+/// entry, reading kTile columns row by row one per kTile entries.
+class ColumnTiles {
+public:
+    static constexpr int kTile = 16;
+
+    /// Only lags 1..maxLag of each column are kept (the window never needs more).
+    ColumnTiles(const BandedMatrix& W, int maxLag)
+        : m_W(W)
+        , m_maxLag(maxLag)
+        , m_stride(std::size_t(std::max(maxLag, 0)) + 1)
+        , m_values(std::size_t(kTile) * m_stride, 0.0f)
+    {
+    }
+
+    /// Column c: element d (1 <= d <= min(c, maxLag)) is W(c - d, c).
+    const float* column(int c)
+    {
+        if (m_first < 0 || c < m_first || c >= m_first + kTile)
+            load(c);
+        return m_values.data() + std::size_t(c - m_first) * m_stride;
+    }
+
+private:
+    void load(int first)
+    {
+        m_first = first;
+        const int last = std::min(first + kTile, m_W.size()) - 1; // last column of the tile
+        for (int s = std::max(0, first - m_maxLag); s < last; ++s) {
+            const float* row = m_W.upperRow(s);
+            // Columns c of the tile with 1 <= c - s <= maxLag.
+            const int cLo = std::max(first, s + 1);
+            const int cHi = std::min(last, s + m_maxLag);
+            for (int c = cLo; c <= cHi; ++c)
+                m_values[std::size_t(c - first) * m_stride + std::size_t(c - s)] = row[c - s];
+        }
+    }
+
+    const BandedMatrix& m_W;
+    int m_maxLag;
+    std::size_t m_stride;
+    std::vector<float> m_values;
+    int m_first = -1;
+};
+
+/// right[i] = sum of row i above the diagonal, left[j] = sum of column j above it, each in the
+/// order of the plain row-by-row loop (so the sums are bit for bit that loop's), four rows at
+/// a time: four independent chains for `right` instead of one latency-bound chain.
+void bandSums(const BandedMatrix& W, int b, std::vector<double>& right, std::vector<double>& left)
+{
+    const int n = W.size();
+    int i0 = 0;
+    for (; i0 + 4 <= n; i0 += 4) {
+        const float* r0 = W.upperRow(i0);
+        const float* r1 = W.upperRow(i0 + 1);
+        const float* r2 = W.upperRow(i0 + 2);
+        const float* r3 = W.upperRow(i0 + 3);
+        int last[4];
+        for (int r = 0; r < 4; ++r)
+            last[r] = std::min(b, n - 1 - (i0 + r));
+        double a0 = right[std::size_t(i0)], a1 = right[std::size_t(i0) + 1], a2 = right[std::size_t(i0) + 2],
+               a3 = right[std::size_t(i0) + 3];
+        const int jEnd = std::max({i0 + last[0], i0 + 1 + last[1], i0 + 2 + last[2], i0 + 3 + last[3]}); // last column reached
+        auto edge = [&](int j) {
+            double l = left[std::size_t(j)];
+            int o = j - i0;
+            if (o >= 1 && o <= last[0]) { a0 += r0[o]; l += r0[o]; }
+            o = j - i0 - 1;
+            if (o >= 1 && o <= last[1]) { a1 += r1[o]; l += r1[o]; }
+            o = j - i0 - 2;
+            if (o >= 1 && o <= last[2]) { a2 += r2[o]; l += r2[o]; }
+            o = j - i0 - 3;
+            if (o >= 1 && o <= last[3]) { a3 += r3[o]; l += r3[o]; }
+            left[std::size_t(j)] = l;
+        };
+        // Interior: every row has its column j (o from 1 to its last).
+        const int interiorLo = i0 + 4;
+        const int interiorHi = std::min({i0 + last[0], i0 + 1 + last[1], i0 + 2 + last[2], i0 + 3 + last[3]});
+        int j = i0 + 1;
+        for (; j < interiorLo && j <= jEnd; ++j)
+            edge(j);
+        for (; j <= interiorHi; ++j) {
+            const double v0 = r0[j - i0], v1 = r1[j - i0 - 1], v2 = r2[j - i0 - 2], v3 = r3[j - i0 - 3];
+            a0 += v0;
+            a1 += v1;
+            a2 += v2;
+            a3 += v3;
+            left[std::size_t(j)] = (((left[std::size_t(j)] + v0) + v1) + v2) + v3;
+        }
+        for (; j <= jEnd; ++j)
+            edge(j);
+        right[std::size_t(i0)] = a0;
+        right[std::size_t(i0) + 1] = a1;
+        right[std::size_t(i0) + 2] = a2;
+        right[std::size_t(i0) + 3] = a3;
+    }
+    for (int i = i0; i < n; ++i) {
+        const float* row = W.upperRow(i);
+        const int last = std::min(b, n - 1 - i);
+        for (int o = 1; o <= last; ++o) {
+            right[std::size_t(i)] += row[o];
+            left[std::size_t(i + o)] += row[o];
+        }
+    }
+}
+
 template <Objective Obj>
 ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams& params, const ProgressCallback& progress)
 {
@@ -101,14 +253,7 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
     std::vector<double> D(std::size_t(n) + 1, 0.0), diagPrefix(std::size_t(n) + 1, 0.0), cross(std::size_t(n) + 1, 0.0);
     {
         std::vector<double> right(std::size_t(n), 0.0), left(std::size_t(n), 0.0);
-        for (int i = 0; i < n; ++i) {
-            const float* row = W.upperRow(i);
-            const int last = std::min(b, n - 1 - i);
-            for (int o = 1; o <= last; ++o) {
-                right[std::size_t(i)] += row[o];
-                left[std::size_t(i + o)] += row[o];
-            }
-        }
+        bandSums(W, b, right, left);
         for (int i = 0; i < n; ++i) {
             const double diag = W.upperRow(i)[0];
             D[std::size_t(i) + 1] = D[std::size_t(i)] + diag + right[std::size_t(i)] + left[std::size_t(i)];
@@ -145,16 +290,23 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
 
     // X[s] = sum of W(i, j) over s <= i < j < e, for the current e and e - s < b.
     std::vector<double> X(std::size_t(n) + 1, 0.0);
-    std::vector<double> shortCost(std::size_t(std::max(b, 1)) + 1, 0.0);
+    // Costs of the short runs [s, e), indexed by s itself (only [shortLo, sMax] is valid), and
+    // their minimum per block of kBlock starts: shared by all K layers of this e.
+    std::vector<double> shortCost(std::size_t(n) + 1, 0.0);
+    std::vector<double> shortBlockMin(blocks, kInf);
+    ColumnTiles columns(W, std::max(b - 2, 0));
 
     for (int e = 1; e <= n; ++e) {
         // Move the window from e - 1 to e: add column e - 1 above the diagonal.
         {
-            double acc = 0.0;
             const int lowest = std::max(0, e - b + 1);
-            for (int s = e - 2; s >= lowest; --s) {
-                acc += W.upperRow(s)[e - 1 - s];
-                X[std::size_t(s)] += acc;
+            if (e - 2 >= lowest) {
+                const float* column = columns.column(e - 1);
+                double acc = 0.0;
+                for (int s = e - 2; s >= lowest; --s) {
+                    acc += column[e - 1 - s];
+                    X[std::size_t(s)] += acc;
+                }
             }
         }
         if ((e & 63) == 0 && !reportProgress(progress, double(e) / double(n)))
@@ -170,22 +322,40 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
         const double crossE = cross[std::size_t(e)];
         const int shortLo = std::max(sMin, e - b + 1);
         const double diagE = diagPrefix[std::size_t(e)];
-        for (int s = shortLo; s <= sMax; ++s) {
-            const double vol = De - D[std::size_t(s)];
-            const double diag = diagE - diagPrefix[std::size_t(s)];
-            const double within = 2.0 * X[std::size_t(s)] + diag;
-            double c;
-            if constexpr (Obj == Objective::NormalizedCut) {
-                c = vol > 0.0 ? std::max(0.0, vol - within) / vol : 0.0;
-            } else if constexpr (Obj == Objective::NullNormalizedCut) {
-                const double cut0 = null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)];
-                c = cut0 > 0.0 ? std::max(0.0, vol - within) / cut0 : 0.0;
-            } else if constexpr (Obj == Objective::ExcessCut) {
-                c = (vol - within) - (null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)]);
-            } else {
-                c = diag - within / double(e - s);
+        {
+            // Written so that it vectorises; the same operations as the scalar formulas.
+            double* sc = shortCost.data();
+            const double* Dp = D.data();
+            const double* dp = diagPrefix.data();
+            const double* x = X.data();
+            for (int s = shortLo; s <= sMax; ++s) {
+                const double vol = De - Dp[s];
+                const double diag = diagE - dp[s];
+                const double within = 2.0 * x[s] + diag;
+                double c;
+                if constexpr (Obj == Objective::NormalizedCut) {
+                    const double excess = vol - within;
+                    const double num = 0.0 < excess ? excess : 0.0; // std::max(0.0, excess)
+                    const double q = num / (vol > 0.0 ? vol : 1.0);
+                    c = vol > 0.0 ? q : 0.0;
+                } else if constexpr (Obj == Objective::NullNormalizedCut) {
+                    const double cut0 = null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)];
+                    const double excess = vol - within;
+                    const double num = 0.0 < excess ? excess : 0.0;
+                    const double q = num / (cut0 > 0.0 ? cut0 : 1.0);
+                    c = cut0 > 0.0 ? q : 0.0;
+                } else if constexpr (Obj == Objective::ExcessCut) {
+                    c = (vol - within) - (null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)]);
+                } else {
+                    c = diag - within / double(e - s);
+                }
+                sc[s] = c;
             }
-            shortCost[std::size_t(s - shortLo)] = c;
+            for (int block = shortLo / kBlock; block <= sMax / kBlock; ++block) {
+                const int bs = std::max(block * kBlock, shortLo);
+                const int be = std::min(block * kBlock + kBlock - 1, sMax);
+                shortBlockMin[std::size_t(block)] = minOf(sc + bs, be - bs + 1);
+            }
         }
         const int longHi = std::min(sMax, e - b);
         // A long run [s, e) (e - s >= bandwidth): cut = cross(s) + cross(e) exactly.
@@ -203,7 +373,7 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
         };
         auto cost = [&](int s) {
             if (s >= shortLo)
-                return shortCost[std::size_t(s - shortLo)];
+                return shortCost[std::size_t(s)];
             return longCost(s);
         };
 
@@ -217,37 +387,40 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
             if (lo > sMax)
                 break; // larger k need even later starts
             const double* prev = layer(k - 1);
+            const double* prevBlockMin = fBlockMin.data() + std::size_t(k - 1) * blocks;
+            // The previous end's choice, a feasible candidate: its value bounds the optimum
+            // from above, so that blocks which cannot reach it are skipped.
+            const int hint = arg[std::size_t(k) * stride + std::size_t(e - 1)];
+            const bool hintValid = hint >= lo && hint <= sMax;
+            const double hintValue = hintValid ? prev[hint] + cost(hint) : kInf;
             double best = kInf;
             int bestS = -1;
             {
-                // Minimum over four independent chains (the loop is latency-bound on min),
-                // then the first index reaching it.
+                // Short runs: the first s reaching the minimum over [from, sMax], exactly when
+                // that minimum is <= hintValue (otherwise the hint beats it below, and what is
+                // found here does not matter). A block is skipped only if its lower bound
+                // (min F + min short cost; rounding is monotone) exceeds what it must reach.
                 const int from = std::max(lo, shortLo);
                 const double* sc = shortCost.data();
-                double m0 = kInf, m1 = kInf, m2 = kInf, m3 = kInf;
-                int s = from;
-                for (; s + 3 <= sMax; s += 4) {
-                    const std::size_t o = std::size_t(s - shortLo);
-                    m0 = std::min(m0, prev[s] + sc[o]);
-                    m1 = std::min(m1, prev[s + 1] + sc[o + 1]);
-                    m2 = std::min(m2, prev[s + 2] + sc[o + 2]);
-                    m3 = std::min(m3, prev[s + 3] + sc[o + 3]);
+                for (int block = from / kBlock; block <= sMax / kBlock; ++block) {
+                    const int bs = std::max(block * kBlock, from);
+                    const int be = std::min(block * kBlock + kBlock - 1, sMax);
+                    const double bound = prevBlockMin[block] + shortBlockMin[std::size_t(block)];
+                    if (bound > std::min(best, hintValue))
+                        continue;
+                    const double m = minOfSum(prev + bs, sc + bs, be - bs + 1);
+                    if (m < best) {
+                        for (int s = bs; s <= be; ++s)
+                            if (prev[s] + sc[s] == m) { best = m; bestS = s; break; }
+                    }
                 }
-                for (; s <= sMax; ++s)
-                    m0 = std::min(m0, prev[s] + sc[std::size_t(s - shortLo)]);
-                const double m = std::min(std::min(m0, m1), std::min(m2, m3));
-                if (m < best)
-                    for (s = from; s <= sMax; ++s)
-                        if (prev[s] + sc[std::size_t(s - shortLo)] == m) { best = m; bestS = s; break; }
             }
             if (lo <= longHi) {
                 // Warm start from the previous end's choice: a good bound prunes more blocks.
-                const int hint = arg[std::size_t(k) * stride + std::size_t(e - 1)];
                 if (hint >= lo && hint <= longHi) {
-                    const double c = prev[hint] + cost(hint);
+                    const double c = hintValue;
                     if (c < best) { best = c; bestS = hint; }
                 }
-                const double* prevBlockMin = fBlockMin.data() + std::size_t(k - 1) * blocks;
                 for (int block = longHi / kBlock; block >= lo / kBlock; --block) {
                     const int bs = std::max(block * kBlock, lo);
                     const int be = std::min(block * kBlock + kBlock - 1, longHi);
