@@ -125,8 +125,8 @@ inline double minOf(const double* a, int count)
 }
 
 /// Columns of W's upper band (entries above the diagonal), a tile of kTile consecutive columns
-/// at a time: reading W column by column costs a cache line (and often a TLB entry) per
-/// entry, reading kTile columns row by row one per kTile entries.
+/// at a time, copied row by row: reading W column by column costs a cache line (and often a
+/// TLB entry) per entry, the copy one per kTile entries.
 class ColumnTiles {
 public:
     static constexpr int kTile = 16;
@@ -134,40 +134,41 @@ public:
     /// Only lags 1..maxLag of each column are kept (the window never needs more).
     ColumnTiles(const BandedMatrix& W, int maxLag)
         : m_W(W)
-        , m_maxLag(maxLag)
-        , m_stride(std::size_t(std::max(maxLag, 0)) + 1)
-        , m_values(std::size_t(kTile) * m_stride, 0.0f)
+        , m_maxLag(std::max(maxLag, 0))
+        , m_values(std::size_t(m_maxLag + kTile) * kTile, 0.0f)
     {
     }
 
-    /// Column c: element d (1 <= d <= min(c, maxLag)) is W(c - d, c).
-    const float* column(int c)
+    /// Loads the tile holding column c (tiles start at multiples of kTile).
+    void load(int c)
     {
-        if (m_first < 0 || c < m_first || c >= m_first + kTile)
-            load(c);
-        return m_values.data() + std::size_t(c - m_first) * m_stride;
-    }
-
-private:
-    void load(int first)
-    {
+        const int first = c - c % kTile;
+        if (first == m_first)
+            return;
         m_first = first;
+        m_rowBase = std::max(0, first - m_maxLag);
         const int last = std::min(first + kTile, m_W.size()) - 1; // last column of the tile
-        for (int s = std::max(0, first - m_maxLag); s < last; ++s) {
+        for (int s = m_rowBase; s < last; ++s) {
             const float* row = m_W.upperRow(s);
             // Columns c of the tile with 1 <= c - s <= maxLag.
             const int cLo = std::max(first, s + 1);
             const int cHi = std::min(last, s + m_maxLag);
-            for (int c = cLo; c <= cHi; ++c)
-                m_values[std::size_t(c - first) * m_stride + std::size_t(c - s)] = row[c - s];
+            float* out = m_values.data() + std::size_t(s - m_rowBase) * kTile;
+            for (int col = cLo; col <= cHi; ++col)
+                out[col - first] = row[col - s];
         }
     }
+    /// Row s of the loaded tile: element t is W(s, first + t), for the loaded columns with
+    /// 1 <= first + t - s <= maxLag.
+    const float* row(int s) const { return m_values.data() + std::size_t(s - m_rowBase) * kTile; }
+    int first() const { return m_first; }
 
+private:
     const BandedMatrix& m_W;
     int m_maxLag;
-    std::size_t m_stride;
     std::vector<float> m_values;
     int m_first = -1;
+    int m_rowBase = 0;
 };
 
 /// right[i] = sum of row i above the diagonal, left[j] = sum of column j above it, each in the
@@ -288,27 +289,86 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
     std::vector<double> fBlockMin((std::size_t(K) + 1) * blocks, kInf);
     auto layer = [&](int k) { return F.data() + std::size_t(k) * stride; };
 
-    // X[s] = sum of W(i, j) over s <= i < j < e, for the current e and e - s < b.
+    // X[s] = sum of W(i, j) over s <= i < j < e, for the current e and e - s < b. It is moved
+    // kGroup ends at a time, keeping a snapshot per end: the kGroup column sums are independent
+    // chains (one alone is bound by the latency of an add), and each X[s] still receives the
+    // same additions in the same order as one end at a time.
+    constexpr int kGroup = 4;
+    static_assert(ColumnTiles::kTile % kGroup == 0, "a group's columns must share a tile");
     std::vector<double> X(std::size_t(n) + 1, 0.0);
+    std::vector<double> snapshots(std::size_t(kGroup) * (std::size_t(n) + 1), 0.0);
     // Costs of the short runs [s, e), indexed by s itself (only [shortLo, sMax] is valid), and
     // their minimum per block of kBlock starts: shared by all K layers of this e.
     std::vector<double> shortCost(std::size_t(n) + 1, 0.0);
     std::vector<double> shortBlockMin(blocks, kInf);
     ColumnTiles columns(W, std::max(b - 2, 0));
 
-    for (int e = 1; e <= n; ++e) {
-        // Move the window from e - 1 to e: add column e - 1 above the diagonal.
+    for (int e0 = 1; e0 <= n; e0 += kGroup) {
+        const int count = std::min(kGroup, n - e0 + 1);
         {
-            const int lowest = std::max(0, e - b + 1);
-            if (e - 2 >= lowest) {
-                const float* column = columns.column(e - 1);
-                double acc = 0.0;
-                for (int s = e - 2; s >= lowest; --s) {
-                    acc += column[e - 1 - s];
-                    X[std::size_t(s)] += acc;
+            // End e0 + g adds column e0 - 1 + g over s in [lowest(g), e0 + g - 2], the sum
+            // accumulated from the diagonal down.
+            int lowest[kGroup];
+            for (int g = 0; g < kGroup; ++g)
+                lowest[g] = std::max(0, e0 + g - b + 1);
+            const int top = e0 + count - 1; // the last end's sMax can reach e - 1
+            const int bottom = lowest[0];
+            if (b >= 3)
+                columns.load(e0 - 1);
+            const int t0 = e0 - 1 - columns.first();
+            double acc[kGroup] = {0.0, 0.0, 0.0, 0.0};
+            double* snap[kGroup];
+            for (int g = 0; g < kGroup; ++g)
+                snap[g] = snapshots.data() + std::size_t(g) * (std::size_t(n) + 1);
+            auto general = [&](int s) {
+                double v = X[std::size_t(s)];
+                const float* r = b >= 3 ? columns.row(s) + t0 : nullptr;
+                for (int g = 0; g < count; ++g) {
+                    if (s <= e0 + g - 2 && s >= lowest[g]) {
+                        acc[g] += r[g];
+                        v += acc[g];
+                    }
+                    snap[g][s] = v;
                 }
+                X[std::size_t(s)] = v;
+            };
+            // Every column of the group covers s in [lowest[kGroup - 1], e0 - 2].
+            const bool full = count == kGroup && b >= 3;
+            const int fastHi = full ? e0 - 2 : -1;
+            const int fastLo = full ? std::max(lowest[kGroup - 1], 0) : 0;
+            int s = top;
+            for (; s >= bottom && s > fastHi; --s)
+                general(s);
+            if (full) {
+                double a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3];
+                double* s0 = snap[0];
+                double* s1 = snap[1];
+                double* s2 = snap[2];
+                double* s3 = snap[3];
+                for (; s >= fastLo; --s) {
+                    const float* r = columns.row(s) + t0;
+                    a0 += r[0];
+                    a1 += r[1];
+                    a2 += r[2];
+                    a3 += r[3];
+                    const double v0 = X[std::size_t(s)] + a0;
+                    const double v1 = v0 + a1;
+                    const double v2 = v1 + a2;
+                    const double v3 = v2 + a3;
+                    s0[s] = v0;
+                    s1[s] = v1;
+                    s2[s] = v2;
+                    s3[s] = v3;
+                    X[std::size_t(s)] = v3;
+                }
+                acc[0] = a0; acc[1] = a1; acc[2] = a2; acc[3] = a3;
             }
+            for (; s >= bottom; --s)
+                general(s);
         }
+    for (int g = 0; g < count; ++g) {
+        const int e = e0 + g;
+        const double* x = snapshots.data() + std::size_t(g) * (std::size_t(n) + 1);
         if ((e & 63) == 0 && !reportProgress(progress, double(e) / double(n)))
             return cancelled();
 
@@ -327,8 +387,33 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
             double* sc = shortCost.data();
             const double* Dp = D.data();
             const double* dp = diagPrefix.data();
-            const double* x = X.data();
-            for (int s = shortLo; s <= sMax; ++s) {
+            int s = shortLo;
+#if defined(__SSE2__)
+            // Two starts at a time, the scalar loop's operations in the same order (IEEE
+            // arithmetic is the same in both); the ternaries become masks.
+            if constexpr (Obj == Objective::NormalizedCut || Obj == Objective::NullNormalizedCut) {
+                const __m128d vDe = _mm_set1_pd(De), vDiagE = _mm_set1_pd(diagE), zero = _mm_setzero_pd(),
+                              one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0);
+                const double D0e = Obj == Objective::NullNormalizedCut ? null.D0[std::size_t(e)] : 0.0;
+                const __m128d vD0e = _mm_set1_pd(D0e);
+                for (; s + 1 <= sMax; s += 2) {
+                    const __m128d vol = _mm_sub_pd(vDe, _mm_loadu_pd(Dp + s));
+                    const __m128d diag = _mm_sub_pd(vDiagE, _mm_loadu_pd(dp + s));
+                    const __m128d within = _mm_add_pd(_mm_mul_pd(two, _mm_loadu_pd(x + s)), diag);
+                    const __m128d num = _mm_max_pd(_mm_sub_pd(vol, within), zero); // excess > 0 ? excess : 0
+                    __m128d den = vol;
+                    if constexpr (Obj == Objective::NullNormalizedCut) {
+                        const __m128d assocPair = _mm_loadu_pd(null.assoc0.data() + (e - s - 1)); // [e-s-1], [e-s]
+                        den = _mm_sub_pd(_mm_sub_pd(vD0e, _mm_loadu_pd(null.D0.data() + s)),
+                                         _mm_shuffle_pd(assocPair, assocPair, 1));
+                    }
+                    const __m128d positive = _mm_cmpgt_pd(den, zero);
+                    const __m128d safe = _mm_or_pd(_mm_and_pd(positive, den), _mm_andnot_pd(positive, one));
+                    _mm_storeu_pd(sc + s, _mm_and_pd(positive, _mm_div_pd(num, safe)));
+                }
+            }
+#endif
+            for (; s <= sMax; ++s) {
                 const double vol = De - Dp[s];
                 const double diag = diagE - dp[s];
                 const double within = 2.0 * x[s] + diag;
@@ -460,6 +545,7 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
             double& m = fBlockMin[std::size_t(k) * blocks + std::size_t(e / kBlock)];
             m = std::min(m, layer(k)[e]);
         }
+    }
     }
 
     solution.optimalNcutPerK.resize(std::size_t(K));
