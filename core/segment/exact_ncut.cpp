@@ -129,7 +129,7 @@ inline double minOf(const double* a, int count)
 /// TLB entry) per entry, the copy one per kTile entries.
 class ColumnTiles {
 public:
-    static constexpr int kTile = 16;
+    static constexpr int kTile = 64;
 
     /// Only lags 1..maxLag of each column are kept (the window never needs more).
     ColumnTiles(const BandedMatrix& W, int maxLag)
