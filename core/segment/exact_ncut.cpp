@@ -302,6 +302,7 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
     std::vector<double> shortCost(std::size_t(n) + 1, 0.0);
     std::vector<double> shortBlockMin(blocks, kInf);
     ColumnTiles columns(W, std::max(b - 2, 0));
+    std::vector<double> longQuotient(blocks, 0.0), longCandidates(kBlock, 0.0);
 
     for (int e0 = 1; e0 <= n; e0 += kGroup) {
         const int count = std::min(kGroup, n - e0 + 1);
@@ -456,6 +457,16 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
             else
                 return (diagE - diagPrefix[std::size_t(s)]) - (De - D[std::size_t(s)] - cut) / double(e - s);
         };
+        // The block bounds' second term, (min cross + cross(e)) / max denominator, for blocks
+        // starting at their aligned first start: the same for every layer.
+        auto longBoundQuotient = [&](int block, int bs) {
+            const double denominator = Obj == Objective::NormalizedCut ? De - D[std::size_t(bs)]
+                                                                       : cross0BlockMax[std::size_t(block)] + cross0E;
+            return (crossBlockMin[std::size_t(block)] + crossE) / std::max(denominator, kTinyVolume);
+        };
+        if constexpr (Obj == Objective::NormalizedCut || Obj == Objective::NullNormalizedCut)
+            for (int block = 0; block <= longHi / kBlock && longHi >= 0; ++block)
+                longQuotient[std::size_t(block)] = longBoundQuotient(block, block * kBlock);
         auto cost = [&](int s) {
             if (s >= shortLo)
                 return shortCost[std::size_t(s)];
@@ -517,20 +528,24 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
                         if (!(prevBlockMin[block] + excessBlockMin[std::size_t(block)] + (crossE - cross0E) < best))
                             continue;
                     } else if constexpr (Obj != Objective::KernelKMeans) {
-                        const double denominator = Obj == Objective::NormalizedCut
-                            ? De - D[std::size_t(bs)]
-                            : cross0BlockMax[std::size_t(block)] + cross0E;
-                        const double bound = prevBlockMin[block]
-                            + (crossBlockMin[std::size_t(block)] + crossE) / std::max(denominator, kTinyVolume);
+                        // The quotient is >= 0, so F's block minimum alone may rule the block out.
+                        if (!(prevBlockMin[block] < best))
+                            continue;
+                        const double quotient = bs == block * kBlock ? longQuotient[std::size_t(block)]
+                                                                     : longBoundQuotient(block, bs);
+                        const double bound = prevBlockMin[block] + quotient;
                         if (!(bound < best))
                             continue;
                     }
+                    double* candidate = longCandidates.data();
                     double blockBest = kInf;
-                    for (int s = bs; s <= be; ++s)
-                        blockBest = std::min(blockBest, prev[s] + longCost(s));
+                    for (int s = bs; s <= be; ++s) {
+                        candidate[s - bs] = prev[s] + longCost(s);
+                        blockBest = std::min(blockBest, candidate[s - bs]);
+                    }
                     if (blockBest < best) {
                         for (int s = bs; s <= be; ++s)
-                            if (prev[s] + longCost(s) == blockBest) {
+                            if (candidate[s - bs] == blockBest) {
                                 best = blockBest;
                                 bestS = s;
                                 break;
