@@ -62,6 +62,8 @@ struct ExactNcutSolution {
 /// inside, so that window is shared by the layers. Long runs are scanned in blocks of 64 start
 /// positions with a valid lower bound (min F over the block + (min cross + cross(e)) / max vol),
 /// skipping blocks that cannot beat the best candidate: pruning never changes the optimum.
+/// Short runs are scanned in the same blocks, bounded by min F + min short-run cost (the
+/// short-run costs are computed once per e for all layers). Reads W twice, row-major.
 /// Memory O(K * N); time O(K * N * bandwidth) plus the unpruned part of O(K * N^2).
 /// ExactNcutParams::objective selects another per-segment cost from the same prefix tables;
 /// NullNormalizedCut and ExcessCut keep the block pruning (with their own valid bounds), KernelKMeans scans

@@ -157,6 +157,43 @@ TEST(ExactNcut, PrunedSearchMatchesAnUnprunedReferenceOnLongRandomGraphs)
     }
 }
 
+TEST(ExactNcut, PrunedSearchMatchesAnUnprunedReferenceOnWideBands)
+{
+    // A wide band makes most candidate segments "short": the within-run window (moved several
+    // ends at a time from tiles of W's columns) and the pruned short-run scan do the work. Sizes
+    // straddle the tile and group widths, and a full band (b = N - 1) is included.
+    struct Case { int n, band; unsigned seed; double decay; };
+    for (const Case c : {Case{400, 150, 1, 0.01}, Case{333, 332, 2, 0.0}, Case{259, 67, 3, 0.05}, Case{130, 129, 4, 0.02}}) {
+        const BandedMatrix w = test::randomBandedGraph(c.n, c.band, c.seed, c.decay);
+        for (int minLen : {1, 5}) {
+            ExactNcutParams params;
+            params.minSegmentFrames = minLen;
+            const ExactNcutSolution solution = ExactNcut::solve(w, 8, params);
+            const std::vector<double> reference = referenceOptima(w, 8, minLen);
+            for (int k = 1; k <= 8; ++k) {
+                EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], reference[std::size_t(k - 1)], 1e-9)
+                    << "n " << c.n << " band " << c.band << " min " << minLen << " k " << k;
+                EXPECT_NEAR(contiguousNcutValue(w, solution.cutsPerK[std::size_t(k - 1)]), reference[std::size_t(k - 1)], 1e-9);
+            }
+        }
+    }
+}
+
+TEST(ExactNcut, PrunedSearchMatchesAnUnprunedReferenceOnPlantedBlocksWithAWideBand)
+{
+    // Planted behaviours give F and the short-run costs the structure that lets blocks of
+    // starts be skipped (the bounds are tight near the optimum).
+    const std::vector<int> lengths = {70, 45, 90, 60, 85};
+    const BandedMatrix w = test::blockGraph(test::contiguousBlocks(lengths), 200, 1.0, 0.2, 0.4, 11);
+    ExactNcutParams params;
+    params.minSegmentFrames = 10;
+    const ExactNcutSolution solution = ExactNcut::solve(w, 7, params);
+    const std::vector<double> reference = referenceOptima(w, 7, 10);
+    for (int k = 1; k <= 7; ++k)
+        EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], reference[std::size_t(k - 1)], 1e-9) << k;
+    EXPECT_EQ(solution.cutsPerK[4], (std::vector<int>{70, 115, 205, 265}));
+}
+
 TEST(ExactNcut, RecoversPlantedContiguousBlocks)
 {
     const std::vector<int> lengths = {40, 25, 60, 35};
@@ -347,6 +384,24 @@ TEST(ExactNcut, EveryObjectiveMatchesAReferenceOnLongGraphs)
                     EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], reference[std::size_t(k - 1)], 1e-8)
                         << int(objective) << " seed " << seed << " min " << minLen << " k " << k;
             }
+        }
+    }
+}
+
+TEST(ExactNcut, EveryObjectiveMatchesAReferenceOnWideBands)
+{
+    // Most runs "short" (band > tile width, N not a multiple of the group of ends).
+    for (const Objective objective : kNewObjectives) {
+        const BandedMatrix w = test::randomBandedGraph(143, 70, 5, 0.02);
+        for (int minLen : {1, 4}) {
+            ExactNcutParams params;
+            params.objective = objective;
+            params.minSegmentFrames = minLen;
+            const ExactNcutSolution solution = ExactNcut::solve(w, 5, params);
+            const std::vector<double> reference = denseReferenceOptima(w, objective, 5, minLen);
+            for (int k = 1; k <= 5; ++k)
+                EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], reference[std::size_t(k - 1)], 1e-8)
+                    << int(objective) << " min " << minLen << " k " << k;
         }
     }
 }
