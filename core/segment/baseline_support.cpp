@@ -3,8 +3,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace motioncuts::baseline {
+
+void requireValidInput(const Eigen::MatrixXd& X, double fps, const char* who)
+{
+    if (X.rows() == 0 || X.cols() == 0)
+        throw std::invalid_argument(std::string(who) + ": empty feature matrix");
+    if (!X.allFinite())
+        throw std::invalid_argument(std::string(who) + ": features contain NaN or infinity");
+    if (!(fps > 0.0) || !std::isfinite(fps))
+        throw std::invalid_argument(std::string(who) + ": fps must be positive and finite");
+}
 
 int framesFromSeconds(double seconds, double fps, int minimum)
 {

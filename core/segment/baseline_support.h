@@ -7,6 +7,10 @@
 
 namespace motioncuts::baseline {
 
+/// Throws std::invalid_argument, prefixed with `who`, for an empty or non-finite feature
+/// matrix or a frame rate that is not positive and finite.
+void requireValidInput(const Eigen::MatrixXd& X, double fps, const char* who);
+
 /// `seconds` at `fps` as a whole number of frames, at least `minimum`.
 int framesFromSeconds(double seconds, double fps, int minimum);
 

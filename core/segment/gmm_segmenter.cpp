@@ -92,12 +92,7 @@ Segmentation GmmSegmenter::segment(const Eigen::MatrixXd& X, double fps, int k, 
 GmmSegmenterDetails GmmSegmenter::segmentDetailed(const Eigen::MatrixXd& X, double fps, int k,
                                                   const GmmSegmenterParams& params, const ProgressCallback& progress)
 {
-    if (X.rows() == 0 || X.cols() == 0)
-        throw std::invalid_argument("GmmSegmenter: empty feature matrix");
-    if (!X.allFinite())
-        throw std::invalid_argument("GmmSegmenter: features contain NaN or infinity");
-    if (!(fps > 0.0) || !std::isfinite(fps))
-        throw std::invalid_argument("GmmSegmenter: fps must be positive and finite");
+    baseline::requireValidInput(X, fps, "GmmSegmenter");
     const int n = int(X.rows());
     if (k < 1 || k > n)
         throw std::invalid_argument("GmmSegmenter: k must be in [1, frames], got " + std::to_string(k));

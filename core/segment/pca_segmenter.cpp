@@ -31,12 +31,7 @@ Segmentation PcaSegmenter::segment(const Eigen::MatrixXd& X, double fps, const P
 PcaSegmenterDetails PcaSegmenter::segmentDetailed(const Eigen::MatrixXd& X, double fps,
                                                   const PcaSegmenterParams& params, const ProgressCallback& progress)
 {
-    if (X.rows() == 0 || X.cols() == 0)
-        throw std::invalid_argument("PcaSegmenter: empty feature matrix");
-    if (!X.allFinite())
-        throw std::invalid_argument("PcaSegmenter: features contain NaN or infinity");
-    if (!(fps > 0.0) || !std::isfinite(fps))
-        throw std::invalid_argument("PcaSegmenter: fps must be positive and finite");
+    baseline::requireValidInput(X, fps, "PcaSegmenter");
     if (!(params.windowSeconds > 0.0) || !(params.derivativeLagSeconds > 0.0) || !(params.energy > 0.0)
         || !(params.energy <= 1.0) || !(params.thresholdSigmas >= 0.0) || !std::isfinite(params.windowSeconds)
         || !std::isfinite(params.derivativeLagSeconds) || !std::isfinite(params.thresholdSigmas))

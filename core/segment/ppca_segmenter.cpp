@@ -31,12 +31,7 @@ Segmentation PpcaSegmenter::segment(const Eigen::MatrixXd& X, double fps, const 
 PpcaSegmenterDetails PpcaSegmenter::segmentDetailed(const Eigen::MatrixXd& X, double fps,
                                                     const PpcaSegmenterParams& params, const ProgressCallback& progress)
 {
-    if (X.rows() == 0 || X.cols() == 0)
-        throw std::invalid_argument("PpcaSegmenter: empty feature matrix");
-    if (!X.allFinite())
-        throw std::invalid_argument("PpcaSegmenter: features contain NaN or infinity");
-    if (!(fps > 0.0) || !std::isfinite(fps))
-        throw std::invalid_argument("PpcaSegmenter: fps must be positive and finite");
+    baseline::requireValidInput(X, fps, "PpcaSegmenter");
     if (!(params.windowSeconds > 0.0) || !(params.stepSeconds > 0.0) || !(params.energy > 0.0)
         || !(params.energy <= 1.0) || !std::isfinite(params.threshold) || !std::isfinite(params.windowSeconds)
         || !std::isfinite(params.stepSeconds))
