@@ -3,3 +3,5 @@ motioncuts_add_test(parameter_suggestion_test SOURCES parameter_suggestion_test.
   LIBS motioncuts::core_engine motioncuts::core_eval)
 motioncuts_add_test(segmentation_engine_test SOURCES segmentation_engine_test.cpp
   LIBS motioncuts::core_engine motioncuts::core_io)
+motioncuts_add_test(solver_comparison_test SOURCES solver_comparison_test.cpp
+  LIBS motioncuts::core_engine motioncuts::core_io)
