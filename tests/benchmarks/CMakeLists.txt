@@ -25,3 +25,5 @@ motioncuts_add_benchmark(baseline_benchmark SOURCES baseline_benchmark.cpp
 # Feature extraction and its PCA on 86_01 at 30 and 120 fps.
 motioncuts_add_benchmark(feature_benchmark SOURCES feature_benchmark.cpp
   LIBS motioncuts::core_features motioncuts::core_io)
+# Time from a cancel request to the engine returning (stale jobs in the editor).
+motioncuts_add_benchmark(cancel_benchmark SOURCES cancel_benchmark.cpp LIBS motioncuts::core_engine motioncuts::core_io)
