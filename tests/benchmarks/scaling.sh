@@ -16,7 +16,7 @@ for working in 1000 5000 20000 60000; do
     out=$("$cli" bench --splice "$splice_dir" --frames "$frames" --sigma-seconds "$sigma" --k 10 --repeats "$repeats" 2>&1) || {
       printf '%-9s %-8s refused or failed: %s\n' "$working" "$sigma" "$(echo "$out" | tail -1)"; continue; }
     get() { echo "$out" | awk -v key="$1" 'index($0, key) { for (i = 1; i <= NF; ++i) if ($i == "ms") { print $(i-1); exit } }'; }
-    band=$(echo "$out" | sed -n 's/.*band \([0-9]*\).*/\1/p' | head -1)
+    band=$(echo "$out" | grep -o 'band [0-9]*,' | head -1 | tr -dc '0-9')
     peak=$(echo "$out" | sed -n 's/.*peak resident memory: \([0-9]*\).*/\1/p')
     e2e=$(get "end to end")
     printf '%-9s %-8s %-7s %10s %10s %10s %10s %10s %10s %8s\n' "$working" "$sigma" "$band" "$(get features)" "$(get "frame similarity")" \
