@@ -3,15 +3,23 @@
 #include "clip_options.h"
 #include "command.h"
 
+#include "core/engine/memory_estimate.h"
 #include "core/engine/result_export.h"
 #include "core/engine/segmentation_engine.h"
 #include "core/io/atomic_file_writer.h"
 #include "core/io/cuts_writer.h"
 
 #include <cstdint>
+#include <cstdlib>
+
+#if defined(__linux__) && defined(__GLIBC__)
+#include <malloc.h>
+#include <sys/mman.h>
+#endif
 
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace motioncuts::cli {
@@ -29,6 +37,36 @@ void writeGraph(const std::string& path, const BandedMatrix& W, bool overwrite)
     file.commit();
 }
 
+/// One process, one segmentation: serve the big arrays (w and W are N x (band + 1) floats each,
+/// 84 MB apiece for 86_01 at 120 fps) from a heap region marked for transparent huge pages.
+/// Otherwise every 4 KB page of them is a separate first-touch fault: ~40k faults per array,
+/// a fifth of the whole process on 86_01 at 120 fps. glibc serves allocations above 32 MB with
+/// fresh mmaps that cannot be marked in advance, so mmap is turned off for this process and
+/// the heap is grown once by the estimated need and marked MADV_HUGEPAGE (THP "madvise" mode;
+/// a no-op where THP is off). Untouched reserve costs no memory; freed blocks stay in the heap
+/// for reuse (no trimming) since the process ends right after. Results are not affected.
+void preferHugePages(std::size_t bytes)
+{
+#if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+    constexpr std::size_t kHuge = std::size_t(2) << 20;
+    if (bytes < 16 * kHuge)
+        return; // small clips: nothing to gain
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+    const std::size_t reserve = bytes + 4 * kHuge;
+    char* block = static_cast<char*>(std::malloc(reserve));
+    if (!block)
+        return;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(block) + kHuge - 1) & ~std::uintptr_t(kHuge - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(block) + reserve) & ~std::uintptr_t(kHuge - 1);
+    if (end > begin)
+        (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    std::free(block);
+#else
+    (void)bytes;
+#endif
+}
+
 } // namespace
 
 int runSegment(const std::vector<std::string>& args, std::ostream& out)
@@ -44,6 +82,7 @@ int runSegment(const std::vector<std::string>& args, std::ostream& out)
 
     const SegmentationParams params = segmentationParamsFrom(a);
     const auto clip = std::make_shared<const Clip>(loadClipFrom(a, a.positionals()[0]));
+    preferHugePages(estimateSegmentationMemory(*clip, params).totalBytes());
     SegmentationEngine engine(clip);
     const SegmentationResult result = engine.run(params);
     if (result.status == SegmentationStatus::Cancelled)
