@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -27,7 +28,12 @@ void checkProgress(const ProgressCallback& progress, double fraction)
 // and R the largest distance of the block's frames from their mean (derivation in
 // frame_similarity_test.cpp); w = exp(-d2 / 2h^2) then moves by at most w times that / (2 h^2),
 // about 1e-6 relative on motion data: w is stored in float anyway.
-void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, const ProgressCallback& progress)
+//
+// With `gaussianFactor` (= -1 / 2h^2, the global kernel once h is known) the band gets
+// w = exp(gaussianFactor * d2) directly, while the block is in cache: one pass over the band
+// (84 MB for 86_01 at 120 fps) instead of three (distances, median samples, exp).
+void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, std::optional<float> gaussianFactor,
+                      const ProgressCallback& progress)
 {
     const int n = band.size();
     const int m = band.bandwidth();
@@ -53,39 +59,39 @@ void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, const Progre
             if (last < 1)
                 continue;
             // Rounding can make d2 slightly negative.
-            Eigen::Map<Eigen::ArrayXf>(band.upperRow(i) + 1, last) =
-                (norms.segment(r + 1, last).array() + norms[r]
-                 - 2.0 * gram.col(r).segment(r + 1, last).array().cast<double>())
-                    .cwiseMax(0.0)
-                    .cast<float>();
+            auto entries = Eigen::Map<Eigen::ArrayXf>(band.upperRow(i) + 1, last);
+            entries = (norms.segment(r + 1, last).array() + norms[r]
+                       - 2.0 * gram.col(r).segment(r + 1, last).array().cast<double>())
+                          .cwiseMax(0.0)
+                          .cast<float>();
+            if (gaussianFactor) // Eigen's vectorised float exp (a few ulps)
+                entries = (entries * *gaussianFactor).exp();
         }
         checkProgress(progress, 0.8 * double(r0 + rows) / double(n));
     }
 }
 
-// Median of the stored squared distances (off-diagonal band entries), from at most
-// ~200,000 evenly spread samples.
-double medianSquaredDistance(const BandedMatrix& band)
+// Median of the squared distances ||f_i - f_j||^2 over 1 <= j - i <= m (the off-diagonal band
+// entries), from at most ~200,000 evenly spread samples: every step-th band entry in row order.
+// Computed directly (in double, from the features transposed so that a frame is contiguous)
+// before the band itself, so that the band can be filled with w in one pass.
+double medianSquaredDistance(const Eigen::MatrixXd& x, int m)
 {
-    const int n = band.size();
-    const int m = band.bandwidth();
+    const int n = int(x.rows());
     const std::size_t total = std::size_t(n) * std::size_t(m); // upper bound, includes padding
     const std::size_t step = std::max<std::size_t>(1, total / 200000);
     std::vector<float> samples;
     samples.reserve(total / step + 1);
-    // Every step-th stored entry in row order. Counting down instead of counter % step: a
-    // 64-bit division per entry was a fifth of FrameSimilarity::compute.
+    const Eigen::MatrixXd frames = x.transpose();
+    // Counting down instead of counter % step: a 64-bit division per entry was a fifth of
+    // FrameSimilarity::compute when the samples were read from the band.
     std::size_t untilNext = 0;
     for (int i = 0; i < n; ++i) {
-        const float* row = band.upperRow(i);
         const int last = std::min(m, n - 1 - i);
-        for (int o = 1; o <= last; ++o) {
-            if (untilNext == 0) {
-                samples.push_back(row[o]);
-                untilNext = step;
-            }
-            --untilNext;
-        }
+        std::size_t o = 1 + untilNext;
+        for (; o <= std::size_t(last); o += step)
+            samples.push_back(float((frames.col(i) - frames.col(i + int(o))).squaredNorm()));
+        untilNext = o - 1 - std::size_t(std::max(last, 0));
     }
     if (samples.empty())
         return 0.0;
@@ -136,17 +142,20 @@ FrameSimilarity FrameSimilarity::compute(const Eigen::MatrixXd& features, int ma
     BandedMatrix& band = result.w;
     const int m = band.bandwidth();
     checkProgress(progress, 0.0);
-    squaredDistances(features, band, progress);
 
     double h = 1.0;
     if (params.bandwidth) {
         h = *params.bandwidth;
     } else {
-        const double median = medianSquaredDistance(band);
+        const double median = medianSquaredDistance(features, m);
         // All frames identical: any h gives w = 1; keep 1 to stay finite.
         h = median > 0.0 ? std::sqrt(median) * params.bandwidthScale : 1.0;
     }
     result.bandwidth = h;
+    const bool local = params.kernel == FrameSimilarityParams::Kernel::Local;
+    const double globalFactor = -1.0 / (2.0 * h * h);
+    // The local kernel needs every distance (its scales) before any w: distances first.
+    squaredDistances(features, band, local ? std::nullopt : std::optional<float>(float(globalFactor)), progress);
 
     if (params.kernel == FrameSimilarityParams::Kernel::Local) {
         result.localScales.assign(std::size_t(n), h);
@@ -173,24 +182,17 @@ FrameSimilarity FrameSimilarity::compute(const Eigen::MatrixXd& features, int ma
         }
     }
 
-    const bool local = params.kernel == FrameSimilarityParams::Kernel::Local;
-    const double globalFactor = -1.0 / (2.0 * h * h);
     for (int i = 0; i < n; ++i) {
         float* row = band.upperRow(i);
         row[0] = 1.0f;
-        const int last = std::min(m, n - 1 - i);
         if (local) {
+            const int last = std::min(m, n - 1 - i);
             const double hi = result.localScales[std::size_t(i)];
             for (int o = 1; o <= last; ++o)
                 row[o] = float(std::exp(-double(row[o]) / (2.0 * hi * result.localScales[std::size_t(i + o)])));
-        } else if (last > 0) {
-            // Eigen's vectorised float exp (a few ulps; w is stored in float anyway): the
-            // scalar double exp was about half of this function's time.
-            auto entries = Eigen::Map<Eigen::ArrayXf>(row + 1, last);
-            entries = (entries * float(globalFactor)).exp();
+            if ((i & 1023) == 1023)
+                checkProgress(progress, 0.8 + 0.2 * double(i) / double(n));
         }
-        if ((i & 1023) == 1023)
-            checkProgress(progress, 0.8 + 0.2 * double(i) / double(n));
     }
     checkProgress(progress, 1.0);
     return result;

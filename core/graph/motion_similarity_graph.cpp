@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/graph/motion_similarity_graph.h"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -37,8 +39,9 @@ BandedMatrix MotionSimilarityGraph::build(const FrameSimilarity& similarity, dou
         const float* src = similarity.w.upperRow(i);
         float* dst = graph.upperRow(i);
         const int last = std::min(band, n - 1 - i);
-        for (int o = 0; o <= last; ++o)
-            dst[o] = src[o] * t[std::size_t(o)];
+        // Eigen's packet loop: gcc does not vectorise the plain loop (unknown trip count).
+        Eigen::Map<Eigen::ArrayXf>(dst, last + 1) =
+            Eigen::Map<const Eigen::ArrayXf>(src, last + 1) * Eigen::Map<const Eigen::ArrayXf>(t.data(), last + 1);
     }
     return graph;
 }
