@@ -326,9 +326,26 @@ void FeatureExtractor::reduceDimension(FeatureMatrix& features, double energy, i
         return;
     const Eigen::RowVectorXd mean = x.colwise().mean();
     const Eigen::MatrixXd centred = x.rowwise() - mean;
-    // Covariance is d x d (d <= a few hundred), cheaper than an SVD of the n x d data.
-    Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(x.cols(), x.cols());
-    covariance.selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose(), 1.0 / double(x.rows() - 1));
+    // Covariance is d x d (d <= a few hundred), cheaper than an SVD of the n x d data. It is the
+    // sum of float rank updates over blocks of kBlock rows, each added into a double total:
+    // float doubles the SIMD width (the whole `segment` process on 86_01: 160 -> 145 ms at
+    // 120 fps, 36 -> 31.5 ms at 30 fps), and the blocking keeps float sums to kBlock terms:
+    // ||E||_2 <= (gamma_kBlock + 3u) trace(C), u = 2^-24 (derived in feature_extractor_test.cpp;
+    // typically ~1e-6 relative). The axes and energy fractions barely move: the chosen dimension
+    // and the cuts are unchanged on 86_01/86_09 at 30 and 120 fps and on the demo.
+    const Eigen::Index d = x.cols();
+    constexpr Eigen::Index kBlock = 256;
+    Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
+    Eigen::MatrixXf blockCovariance(d, d);
+    Eigen::MatrixXf blockRows;
+    for (Eigen::Index r0 = 0; r0 < x.rows(); r0 += kBlock) {
+        const Eigen::Index rows = std::min(kBlock, x.rows() - r0);
+        blockRows = centred.middleRows(r0, rows).cast<float>();
+        blockCovariance.setZero();
+        blockCovariance.selfadjointView<Eigen::Lower>().rankUpdate(blockRows.transpose());
+        covariance.triangularView<Eigen::Lower>() += blockCovariance.cast<double>();
+    }
+    covariance.triangularView<Eigen::Lower>() *= 1.0 / double(x.rows() - 1);
     // The energy is the trace (the sum of all eigenvalues), so only the leading axes are needed.
     const double total = covariance.trace();
     if (!(total > 0.0))

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
+#include <cmath>
 #include <random>
 
 namespace motioncuts {
@@ -56,6 +57,56 @@ double gramDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
     return (ga - gb).norm() / ga.norm();
 }
 
+/// reduceDimension accumulates the covariance as float rank updates of at most 256 rows, added
+/// in double. Its error E against the double covariance C: rounding the centred entries to
+/// float (x' = x(1 + e), |e| <= u = 2^-24) moves each product by <= (2u + u^2)|x_a x_b|, and a
+/// float sum of B <= 256 products is off by <= gamma_B sum |x'_a x'_b|, gamma_B = B u / (1 - B u),
+/// in any summation order; the double sums over blocks add ~1e-16. So
+///   |E_ab| <= (gamma_256 + 3u) sum_k |x_ka x_kb| / (n - 1) <= (gamma_256 + 3u) sqrt(C_aa C_bb)
+/// (Cauchy-Schwarz), hence ||E||_2 <= ||E||_F <= (gamma_256 + 3u) trace(C) =: eps.
+double floatCovarianceBound(const Eigen::MatrixXd& x)
+{
+    const Eigen::MatrixXd centred = x.rowwise() - x.colwise().mean();
+    const double u = std::ldexp(1.0, -24), b = 256.0;
+    return (b * u / (1.0 - b * u) + 3.0 * u) * centred.squaredNorm() / double(x.rows() - 1);
+}
+
+/// Bound on gramDifference between the projections on the leading `keep` axes of C and of
+/// C + E: with X = U S W^T, ||X (P - Q) X^T||_F <= s_1^2 ||P - Q||_F <= ||X P X^T||_F ||P - Q||_F,
+/// ||P - Q||_F = sqrt(2) ||sin Theta||_F <= sqrt(2 keep) eps / (delta - eps) (Davis-Kahan,
+/// delta = lambda_keep - lambda_keep+1 of C, valid while delta > eps).
+double subspaceBound(const Eigen::MatrixXd& x, int keep)
+{
+    const Eigen::MatrixXd centred = x.rowwise() - x.colwise().mean();
+    const Eigen::VectorXd values =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(centred.transpose() * centred / double(x.rows() - 1))
+            .eigenvalues()
+            .reverse();
+    const double eps = floatCovarianceBound(x);
+    const double delta = values[keep - 1] - values[keep];
+    return delta > eps ? std::sqrt(2.0 * keep) * eps / (delta - eps) : 1.0;
+}
+
+/// First-order version weighted by variance, for small gaps: in C's eigenbasis the kept and
+/// dropped axes i <= keep < j mix by (Q - P)_ij ~ E_ij / (lambda_i - lambda_j), |E_ij| <= eps, so
+///   ||X (P - Q) X^T||_F / ||X P X^T||_F
+///     ~<= eps sqrt(2 sum_{i <= keep < j} lambda_i lambda_j / (lambda_i - lambda_j)^2) / sqrt(sum_{i <= keep} lambda_i^2).
+double weightedSubspaceBound(const Eigen::MatrixXd& x, int keep)
+{
+    const Eigen::MatrixXd centred = x.rowwise() - x.colwise().mean();
+    const Eigen::VectorXd values =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(centred.transpose() * centred / double(x.rows() - 1))
+            .eigenvalues()
+            .reverse();
+    double mixing = 0.0, kept = 0.0;
+    for (int i = 0; i < keep; ++i) {
+        kept += values[i] * values[i];
+        for (int j = keep; j < int(values.size()); ++j)
+            mixing += std::max(values[j], 0.0) * values[i] / ((values[i] - values[j]) * (values[i] - values[j]));
+    }
+    return floatCovarianceBound(x) * std::sqrt(2.0 * mixing / kept);
+}
+
 TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
 {
     // 300 columns (the Lanczos path), a smoothly decaying spectrum: 99% needs 40-odd axes.
@@ -64,12 +115,15 @@ TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
         spread[c] = std::exp(-0.06 * c);
     FeatureMatrix f = plantedData(900, spread, 7);
     const Eigen::MatrixXd reference = denseReference(f.values, 0.99, 48);
+    const double eps = floatCovarianceBound(f.values);
+    const double bound = weightedSubspaceBound(f.values, int(reference.cols()));
     FeatureExtractor::reduceDimension(f, 0.99, 48);
     ASSERT_EQ(f.values.cols(), reference.cols());
     EXPECT_GT(f.values.cols(), 20);
     EXPECT_LT(f.values.cols(), 48);
     EXPECT_EQ(f.names.size(), std::size_t(f.values.cols()));
-    EXPECT_LT(gramDifference(f.values, reference), 1e-9);
+    EXPECT_LT(bound, 1e-2) << "the bound must stay small enough to tell a wrong subspace apart";
+    EXPECT_LT(gramDifference(f.values, reference), 1e-9 + bound);
     // Columns are uncorrelated and sorted by variance, like principal components.
     const Eigen::MatrixXd cov = f.values.transpose() * f.values / double(f.values.rows() - 1);
     for (int a = 0; a < cov.cols(); ++a) {
@@ -77,7 +131,7 @@ TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
             EXPECT_GE(cov(a, a), cov(a + 1, a + 1));
         }
         for (int b = 0; b < a; ++b)
-            EXPECT_NEAR(cov(a, b), 0.0, 1e-9 * cov(0, 0));
+            EXPECT_NEAR(cov(a, b), 0.0, 1e-9 * cov(0, 0) + eps); // V^T (C + E) V: off-diagonal <= ||E||_2
     }
 }
 
@@ -109,9 +163,11 @@ TEST(FeatureExtractorReduceDimension, FewColumnsUseTheDenseSolver)
         spread[c] = 1.0 / (1.0 + c);
     FeatureMatrix f = plantedData(200, spread, 5);
     const Eigen::MatrixXd reference = denseReference(f.values, 0.9, 64);
+    const double bound = subspaceBound(f.values, int(reference.cols()));
     FeatureExtractor::reduceDimension(f, 0.9, 64);
     ASSERT_EQ(f.values.cols(), reference.cols());
-    EXPECT_LT(gramDifference(f.values, reference), 1e-12);
+    EXPECT_LT(bound, 1e-2); // a clear gap: the bound still tells a wrong axis (~0.05) apart
+    EXPECT_LT(gramDifference(f.values, reference), 1e-12 + bound);
 }
 
 TEST(FeatureExtractorReduceDimension, ProjectionIsDeterministic)
