@@ -22,9 +22,10 @@ void checkProgress(const ProgressCallback& progress, double fraction)
 //
 // Each block is first shifted by the mean of the frames it touches: distances do not change,
 // and the frames of one block, being close in time, get small coordinates, which keeps the
-// cancellation in |a|^2 + |b|^2 - 2 a.b small. The products a.b are in float (twice the SIMD
-// width of double: 86_01 at 120 fps, full band, ~25 ms less), the norms and the sum in double.
-// The error is |d2 - d2_exact| <= (2 gamma_d + 5u) R^2 with u = 2^-24, gamma_d = d u / (1 - d u)
+// cancellation in |a|^2 + |b|^2 - 2 a.b small. The products a.b and the sums are in float
+// (twice the SIMD width of double: 86_01 at 120 fps, full band, ~30 ms less), the norms summed
+// in double and rounded once.
+// The error is |d2 - d2_exact| <= (2 gamma_d + 9u) R^2 with u = 2^-24, gamma_d = d u / (1 - d u)
 // and R the largest distance of the block's frames from their mean (derivation in
 // frame_similarity_test.cpp); w = exp(-d2 / 2h^2) then moves by at most w times that / (2 h^2),
 // about 1e-6 relative on motion data: w is stored in float anyway.
@@ -43,14 +44,14 @@ void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, std::optiona
     const int blockRows = std::clamp(m, 32, 256);
     Eigen::MatrixXf local;
     Eigen::MatrixXf gram;
-    Eigen::VectorXd norms;
+    Eigen::VectorXf norms;
     for (int r0 = 0; r0 < n; r0 += blockRows) {
         const int rows = std::min(blockRows, n - r0);
         const int cols = std::min(n, r0 + rows + m) - r0;
         const auto frames = x.middleRows(r0, cols);
         local = (frames.rowwise() - frames.colwise().mean()).cast<float>();
-        // Norms of the rounded coordinates, in double: d2 is then that of the float points.
-        norms = local.cast<double>().rowwise().squaredNorm();
+        // Norms of the rounded coordinates summed in double, then rounded once.
+        norms = local.cast<double>().rowwise().squaredNorm().cast<float>();
         // cols x rows, so that one frame's products with the later frames are contiguous.
         gram.noalias() = local * local.topRows(rows).transpose();
         for (int r = 0; r < rows; ++r) {
@@ -60,10 +61,8 @@ void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, std::optiona
                 continue;
             // Rounding can make d2 slightly negative.
             auto entries = Eigen::Map<Eigen::ArrayXf>(band.upperRow(i) + 1, last);
-            entries = (norms.segment(r + 1, last).array() + norms[r]
-                       - 2.0 * gram.col(r).segment(r + 1, last).array().cast<double>())
-                          .cwiseMax(0.0)
-                          .cast<float>();
+            entries = (norms.segment(r + 1, last).array() + norms[r] - 2.0f * gram.col(r).segment(r + 1, last).array())
+                          .cwiseMax(0.0f);
             if (gaussianFactor) // Eigen's vectorised float exp (a few ulps)
                 entries = (entries * *gaussianFactor).exp();
         }

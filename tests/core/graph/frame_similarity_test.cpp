@@ -39,21 +39,23 @@ TEST(FrameSimilarity, MatchesDirectGaussianWithGivenBandwidth)
     EXPECT_DOUBLE_EQ(s.bandwidth, 2.5);
     // Error bound. compute() shifts a block of frames by their mean c, rounds the shifted
     // coordinates to float (a' = a(1 + e), |e| <= u = 2^-24 per entry), takes the products a'.b'
-    // in float and |a'|^2, |b'|^2 and their sum in double. With R >= |a - c|, |b - c| (here the
-    // clip's diameter D, since c is a mean of frames of the clip):
+    // in float, |a'|^2 and |b'|^2 summed in double then rounded to float, and
+    // d2 = (|a'|^2 + |b'|^2) - 2 a'.b' in float. With R >= |a - c|, |b - c| (here the clip's
+    // diameter D, since c is a mean of frames of the clip; also |a - b| <= D):
     //  - rounding the points moves d2 by <= 2 |a - b| u (|a| + |b|) <= 4 u D^2;
     //  - a float dot product of d terms is off by <= gamma_d sum |a_k b_k| <= gamma_d |a||b|,
     //    gamma_d = d u / (1 - d u), in any summation order: d2 = ... - 2 a.b moves <= 2 gamma_d D^2;
-    //  - storing d2 in float: <= u d2 <= u D^2.
-    // So |d2 - d2_exact| <= (2 gamma_d + 5 u) D^2 and, exp being monotone,
-    // |w - w_exact| <= max(w, w_exact) (2 gamma_d + 5 u) D^2 / (2 h^2), plus the float exp and
+    //  - rounding the two norms: <= u (|a|^2 + |b|^2) <= 2 u D^2; their float sum: <= 2 u D^2;
+    //    the float difference (the result, <= D^2): <= u D^2.
+    // So |d2 - d2_exact| <= (2 gamma_d + 9 u) D^2 and, exp being monotone,
+    // |w - w_exact| <= max(w, w_exact) (2 gamma_d + 9 u) D^2 / (2 h^2), plus the float exp and
     // rounding of w (a few ulps of w <= 1: within 1e-6).
     double diameter2 = 0.0;
     for (int i = 0; i < 700; ++i)
         for (int j = i + 1; j < 700; ++j)
             diameter2 = std::max(diameter2, distance2(x, i, j));
     const double u = std::ldexp(1.0, -24), d = double(x.cols());
-    const double relative = (2.0 * d * u / (1.0 - d * u) + 5.0 * u) * diameter2 / (2.0 * 2.5 * 2.5);
+    const double relative = (2.0 * d * u / (1.0 - d * u) + 9.0 * u) * diameter2 / (2.0 * 2.5 * 2.5);
     for (int i = 0; i < 700; i += 7)
         for (int j = i; j < std::min(700, i + 301); j += 3) {
             const double expected = std::exp(-distance2(x, i, j) / (2.0 * 2.5 * 2.5));
