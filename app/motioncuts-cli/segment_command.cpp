@@ -49,8 +49,6 @@ void preferHugePages(std::size_t bytes)
 {
 #if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
     constexpr std::size_t kHuge = std::size_t(2) << 20;
-    if (bytes < 16 * kHuge)
-        return; // small clips: nothing to gain
     mallopt(M_MMAP_MAX, 0);
     mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
     const std::size_t reserve = bytes + 4 * kHuge;
