@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/segment/gmm_segmenter.h"
 
+#include "tests/support/planted_sequence.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,31 +15,12 @@ namespace {
 
 constexpr double kFps = 30.0;
 
-/// Frames at 30 fps: segment s traces a 1 Hz circle in the plane of axes (2p, 2p+1) of a
-/// 6-D space (p = patterns[s]), shifted by 4 along axis 2p (well apart clusters), with a weak 3 Hz harmonic on axis
-/// 2p+2 (4 % of the energy: what a 2-D model leaves over, periodically) plus Gaussian noise.
+/// The shared planted sequence (tests/support/planted_sequence.h) with clusters 4 apart,
+/// far enough for a mixture model to tell them apart.
 Eigen::MatrixXd plantedSequence(const std::vector<int>& lengths, const std::vector<int>& patterns, double noise,
                                 unsigned seed = 7)
 {
-    int total = 0;
-    for (int length : lengths)
-        total += length;
-    Eigen::MatrixXd x(total, 6);
-    std::mt19937 generator(seed);
-    std::normal_distribution<double> gaussian(0.0, noise);
-    int row = 0;
-    for (size_t s = 0; s < lengths.size(); ++s) {
-        const int a = 2 * patterns[s], b = a + 1;
-        for (int i = 0; i < lengths[s]; ++i, ++row) {
-            const double phase = 2.0 * M_PI * row / kFps;
-            for (int c = 0; c < 6; ++c)
-                x(row, c) = gaussian(generator);
-            x(row, a) += 4.0 + std::cos(phase);
-            x(row, b) += std::sin(phase);
-            x(row, (a + 2) % 6) += 0.3 * std::sin(3.0 * phase);
-        }
-    }
-    return x;
+    return test::plantedSequence(lengths, patterns, noise, seed, /*shift=*/4.0, kFps);
 }
 
 } // namespace
