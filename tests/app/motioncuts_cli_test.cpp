@@ -4,6 +4,7 @@
 #include "core/io/clip_loader.h"
 #include "core/io/ground_truth_reader.h"
 #include "core/eval/cut_evaluation.h"
+#include "tests/support/read_bytes.h"
 #include "tests/support/shared_data.h"
 
 #include <gtest/gtest.h>
@@ -22,13 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readBytes(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::readBytes;
 
 struct CliRun {
     int exitCode = -1;

@@ -6,6 +6,7 @@
 #include "core/io/asf_writer.h"
 #include "core/io/clip_loader.h"
 #include "core/skeleton/forward_kinematics.h"
+#include "tests/support/read_bytes.h"
 #include "tests/support/shared_data.h"
 
 #include <gtest/gtest.h>
@@ -21,13 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readBytes(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::readBytes;
 
 class AmcWriterTest : public ::testing::Test {
 protected:

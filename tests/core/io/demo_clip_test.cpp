@@ -7,6 +7,7 @@
 #include "core/io/asf_writer.h"
 #include "core/io/cuts_writer.h"
 #include "core/skeleton/forward_kinematics.h"
+#include "tests/support/read_bytes.h"
 #include "tests/support/shared_data.h"
 
 #include <gtest/gtest.h>
@@ -24,13 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readBytes(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::readBytes;
 
 class DemoClipTest : public ::testing::Test {
 protected:
