@@ -83,7 +83,7 @@ Clip splice(const std::vector<fs::path>& amcs, int frames, double fps)
 int runBench(const std::vector<std::string>& args, std::ostream& out)
 {
     const Arguments a(args, {"asf", "fps", "working-fps", "sigma", "sigma-seconds", "k", "repeats", "splice", "frames", "features", "write-splice"},
-                      {"baselines"});
+                      {"baselines", "skip-spectral"});
     SegmentationParams params;
     params.workingFps = a.number("working-fps", 30.0);
     params.sigmaFrames = a.has("sigma-seconds") ? a.number("sigma-seconds", 5.0) * params.workingFps : a.number("sigma", 150.0);
@@ -161,7 +161,8 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
     row("MSG W (reusing w)", graphMs, std::to_string(W.memoryBytes() / 1000000) + " MB");
     SpectralNcutParams spectral;
     spectral.minSegmentFrames = int(std::lround(params.minSegmentSeconds * features.fps));
-    row("spectral ncut", medianMs(repeats, [&] { (void)SpectralNcut::segment(W, params.k, spectral); }));
+    if (!a.has("skip-spectral")) // the paper's solver grows faster than N*band: optional on long clips
+        row("spectral ncut", medianMs(repeats, [&] { (void)SpectralNcut::segment(W, params.k, spectral); }));
     ExactNcutParams exact;
     exact.minSegmentFrames = spectral.minSegmentFrames;
     row("exact ncut (DP)", medianMs(repeats, [&] { (void)ExactNcut::segment(W, params.k, exact); }));

@@ -23,7 +23,7 @@ commands:
   evaluate-splices [--seed S] [--count N] [--clips-per-splice M|A-B] [--window S,...] [--sweep]
                    [--objective ncut,null,excess,kkm] [--no-auto] DIR...
   batch DIR --out DIR [--jobs N]
-  bench [CLIP.amc | --splice DIR --frames N [--write-splice FILE.amc]] [--baselines]
+  bench [CLIP.amc | --splice DIR --frames N [--write-splice FILE.amc]] [--baselines] [--skip-spectral]
   make-demo --out DIR
 
 exit codes: 0 ok, 1 bad input, 2 bad usage

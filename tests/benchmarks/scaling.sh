@@ -13,7 +13,7 @@ rows=()
 for working in 1000 5000 20000 60000; do
   for sigma in 0.5 5 20; do
     frames=$((working * 4))
-    out=$("$cli" bench --splice "$splice_dir" --frames "$frames" --sigma-seconds "$sigma" --k 10 --repeats "$repeats" 2>&1) || {
+    out=$("$cli" bench --splice "$splice_dir" --frames "$frames" --sigma-seconds "$sigma" --k 10 --repeats "$repeats" --skip-spectral 2>&1) || {
       printf '%-9s %-8s refused or failed: %s\n' "$working" "$sigma" "$(echo "$out" | tail -1)"; continue; }
     get() { echo "$out" | awk -v key="$1" 'index($0, key) { for (i = 1; i <= NF; ++i) if ($i == "ms") { print $(i-1); exit } }'; }
     band=$(echo "$out" | grep -o 'band [0-9]*,' | head -1 | tr -dc '0-9')
