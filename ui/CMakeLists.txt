@@ -31,6 +31,7 @@ add_library(motioncuts_ui STATIC
     clip_load_worker.h clip_load_worker.cpp
     cut_document.h cut_document.cpp
     cut_state.h
+    cut_state_command.h cut_state_command.cpp
     move_cut_command.h move_cut_command.cpp
     add_cut_command.h add_cut_command.cpp
     remove_cut_command.h remove_cut_command.cpp

@@ -8,27 +8,13 @@
 namespace motioncuts {
 
 AddCutCommand::AddCutCommand(CutDocument* document, int frame)
-    : m_document(document)
-    , m_before(document->state())
-    , m_wasHandEdited(document->isHandEdited())
+    : CutStateCommand(document)
 {
     // Build the after state once, on a scratch copy of the rules in CutDocument::insertCut.
     m_document->insertCut(frame);
     m_after = m_document->state();
     m_document->setState(m_before);
     setText(QCoreApplication::translate("AddCutCommand", "Add cut at frame %1").arg(frame));
-}
-
-void AddCutCommand::redo()
-{
-    m_document->setState(m_after);
-    m_document->setHandEdited(true);
-}
-
-void AddCutCommand::undo()
-{
-    m_document->setState(m_before);
-    m_document->setHandEdited(m_wasHandEdited);
 }
 
 } // namespace motioncuts

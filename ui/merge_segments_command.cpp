@@ -10,13 +10,10 @@
 namespace motioncuts {
 
 MergeSegmentsCommand::MergeSegmentsCommand(CutDocument* document, int firstSegment, int lastSegment)
-    : m_document(document)
-    , m_before(document->state())
-    , m_wasHandEdited(document->isHandEdited())
+    : CutStateCommand(document)
 {
     if (firstSegment < 0 || lastSegment >= document->segmentCount() || lastSegment <= firstSegment)
         throw std::invalid_argument("MergeSegmentsCommand: need at least two existing segments");
-    m_after = m_before;
     // Removing cuts firstSegment..lastSegment-1 joins the range into segment firstSegment.
     const int removed = lastSegment - firstSegment;
     m_after.cuts.erase(m_after.cuts.begin() + firstSegment, m_after.cuts.begin() + firstSegment + removed);
@@ -24,18 +21,6 @@ MergeSegmentsCommand::MergeSegmentsCommand(CutDocument* document, int firstSegme
     for (int i = 0; i < removed; ++i)
         m_after.names.removeAt(firstSegment + 1);
     setText(QCoreApplication::translate("MergeSegmentsCommand", "Merge segments %1-%2").arg(firstSegment + 1).arg(lastSegment + 1));
-}
-
-void MergeSegmentsCommand::redo()
-{
-    m_document->setState(m_after);
-    m_document->setHandEdited(true);
-}
-
-void MergeSegmentsCommand::undo()
-{
-    m_document->setState(m_before);
-    m_document->setHandEdited(m_wasHandEdited);
 }
 
 } // namespace motioncuts

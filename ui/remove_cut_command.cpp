@@ -8,24 +8,10 @@
 namespace motioncuts {
 
 RemoveCutCommand::RemoveCutCommand(CutDocument* document, int cutIndex)
-    : m_document(document)
-    , m_before(document->state())
-    , m_after(document->withoutCut(cutIndex))
-    , m_wasHandEdited(document->isHandEdited())
+    : CutStateCommand(document)
 {
+    m_after = document->withoutCut(cutIndex);
     setText(QCoreApplication::translate("RemoveCutCommand", "Delete cut at frame %1").arg(document->cuts()[size_t(cutIndex)]));
-}
-
-void RemoveCutCommand::redo()
-{
-    m_document->setState(m_after);
-    m_document->setHandEdited(true);
-}
-
-void RemoveCutCommand::undo()
-{
-    m_document->setState(m_before);
-    m_document->setHandEdited(m_wasHandEdited);
 }
 
 } // namespace motioncuts

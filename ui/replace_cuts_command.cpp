@@ -6,25 +6,10 @@
 namespace motioncuts {
 
 ReplaceCutsCommand::ReplaceCutsCommand(CutDocument* document, CutState after, bool automatic, const QString& text)
-    : m_document(document)
-    , m_before(document->state())
-    , m_after(std::move(after))
-    , m_wasHandEdited(document->isHandEdited())
-    , m_automatic(automatic)
+    : CutStateCommand(document, /*handEditedAfter=*/!automatic)
 {
+    m_after = std::move(after);
     setText(text);
-}
-
-void ReplaceCutsCommand::redo()
-{
-    m_document->setState(m_after);
-    m_document->setHandEdited(!m_automatic);
-}
-
-void ReplaceCutsCommand::undo()
-{
-    m_document->setState(m_before);
-    m_document->setHandEdited(m_wasHandEdited);
 }
 
 } // namespace motioncuts

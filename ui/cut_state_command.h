@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "ui/cut_state.h"
+
+#include <QUndoCommand>
+
+namespace motioncuts {
+
+class CutDocument;
+
+/// An edit stored as the document's state before and after it: redo installs the after
+/// state, undo the before state and the previous "hand edited" flag. Subclasses only say
+/// what the after state is (in their constructors, into m_after) and name the step.
+class CutStateCommand : public QUndoCommand {
+public:
+    void redo() final;
+    void undo() final;
+
+protected:
+    /// Captures the document's current state as "before". After redo the document counts as
+    /// hand edited when `handEditedAfter` is true (false for automatic results).
+    CutStateCommand(CutDocument* document, bool handEditedAfter = true);
+
+    CutDocument* m_document;
+    CutState m_before;
+    CutState m_after;
+
+private:
+    bool m_wasHandEdited;
+    bool m_handEditedAfter;
+};
+
+} // namespace motioncuts
