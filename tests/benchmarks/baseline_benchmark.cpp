@@ -2,7 +2,7 @@
 // Speed of the Barbic et al. baselines on a real CMU clip (86_01, quaternion features at
 // 30 fps, 1145 x 116), e.g. ./baseline_benchmark --benchmark_min_time=1
 #include "core/features/quaternion_features.h"
-#include "core/io/clip_loader.h"
+#include "tests/benchmarks/benchmark_clip.h"
 #include "core/segment/gmm_segmenter.h"
 #include "core/segment/pca_segmenter.h"
 #include "core/segment/ppca_segmenter.h"
@@ -17,18 +17,7 @@ namespace {
 
 using namespace motioncuts;
 
-const std::string kAmc = std::string(MOTIONCUTS_SHARED_DATA_DIR) + "/cmu/86/86_01.amc";
-const std::string kAsf = std::string(MOTIONCUTS_SHARED_DATA_DIR) + "/cmu/86/86.asf";
-
-const Clip* sharedClip()
-{
-    static const std::optional<Clip> clip = []() -> std::optional<Clip> {
-        if (!std::filesystem::exists(kAmc) || !std::filesystem::exists(kAsf))
-            return std::nullopt;
-        return loadClip(kAmc, kAsf);
-    }();
-    return clip ? &*clip : nullptr;
-}
+const Clip* sharedClip() { return bench::clip8601(); }
 
 const FeatureMatrix* features(double fps)
 {

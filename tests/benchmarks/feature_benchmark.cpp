@@ -3,7 +3,7 @@
 // extraction, and the PCA (FeatureExtractor::reduceDimension) alone, at 30 and 120 working
 // fps (1,145 and 4,579 frames), e.g. ./feature_benchmark --benchmark_min_time=1
 #include "core/features/feature_extractor.h"
-#include "core/io/clip_loader.h"
+#include "tests/benchmarks/benchmark_clip.h"
 
 #include <benchmark/benchmark.h>
 
@@ -16,18 +16,7 @@ namespace {
 
 using namespace motioncuts;
 
-const std::string kAmc = std::string(MOTIONCUTS_SHARED_DATA_DIR) + "/cmu/86/86_01.amc";
-const std::string kAsf = std::string(MOTIONCUTS_SHARED_DATA_DIR) + "/cmu/86/86.asf";
-
-const Clip* sharedClip()
-{
-    static const std::optional<Clip> clip = []() -> std::optional<Clip> {
-        if (!std::filesystem::exists(kAmc) || !std::filesystem::exists(kAsf))
-            return std::nullopt;
-        return loadClip(kAmc, kAsf);
-    }();
-    return clip ? &*clip : nullptr;
-}
+const Clip* sharedClip() { return bench::clip8601(); }
 
 // The engine's options for the windowed set (see SegmentationEngine): 99% energy, <= 48 axes.
 FeatureOptions engineOptions(double fps, bool reduce)
