@@ -65,6 +65,10 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     for (FeatureSet f : {FeatureSet::RootDistances, FeatureSet::JointAngles, FeatureSet::Quaternions, FeatureSet::Windowed})
         m_featureSet->addItem(featureLabel(f), int(f));
     form->addRow(tr("&Features:"), m_featureSet);
+    m_refineCuts = new QCheckBox(tr("Refine cuts on per-frame poses"));
+    m_refineCuts->setToolTip(tr("Windowed features: re-place each cut, within one window, by the normalized cut "
+                                "on per-frame joint rotations (the window blurs boundaries)"));
+    form->addRow(QString(), m_refineCuts);
 
     m_workingFps = new QDoubleSpinBox;
     m_workingFps->setRange(5.0, 240.0);
@@ -128,6 +132,7 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     auto changed = [this] { readWidgets(); };
     connect(m_method, &QComboBox::currentIndexChanged, this, changed);
     connect(m_featureSet, &QComboBox::currentIndexChanged, this, changed);
+    connect(m_refineCuts, &QCheckBox::toggled, this, changed);
     connect(m_workingFps, &QDoubleSpinBox::valueChanged, this, changed);
     connect(m_sigmaFrames, &QDoubleSpinBox::valueChanged, this, changed);
     connect(m_sigmaSeconds, &QDoubleSpinBox::valueChanged, this, [this](double seconds) {
@@ -180,6 +185,7 @@ void ParameterPanel::readWidgets()
     SegmentationParams p = m_params;
     p.method = Method(m_method->currentData().toInt());
     p.featureSet = FeatureSet(m_featureSet->currentData().toInt());
+    p.refineCuts = m_refineCuts->isChecked();
     p.workingFps = m_workingFps->value();
     p.sigmaFrames = m_sigmaFrames->value();
     p.autoSigma = m_autoSigma->isChecked();
@@ -201,6 +207,7 @@ void ParameterPanel::writeWidgets()
     m_updating = true;
     m_method->setCurrentIndex(m_method->findData(int(m_params.method)));
     m_featureSet->setCurrentIndex(m_featureSet->findData(int(m_params.featureSet)));
+    m_refineCuts->setChecked(m_params.refineCuts);
     m_workingFps->setValue(m_params.workingFps);
     m_fpsNote->setText(tr("source %1 fps").arg(m_sourceFps, 0, 'f', 0));
     m_sigmaFrames->setValue(m_params.sigmaFrames);
@@ -220,6 +227,7 @@ void ParameterPanel::updateEnabled()
     m_sigmaFrames->setEnabled(graph && !m_params.autoSigma);
     m_sigmaSeconds->setEnabled(graph && !m_params.autoSigma);
     m_autoSigma->setEnabled(graph);
+    m_refineCuts->setEnabled(graph && m_params.featureSet == FeatureSet::Windowed);
     m_k->setEnabled(!m_params.autoK);
 }
 

@@ -56,6 +56,7 @@ private:
     QCheckBox* m_autoSigma = nullptr;
     QSpinBox* m_k = nullptr;
     QCheckBox* m_autoK = nullptr;
+    QCheckBox* m_refineCuts = nullptr;
     QDoubleSpinBox* m_minSegment = nullptr;
     QLabel* m_summary = nullptr;
 };

@@ -11,6 +11,7 @@
 #include <QJsonObject>
 #include <QSaveFile>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace motioncuts {
@@ -45,6 +46,8 @@ void ProjectFile::save(const QString& path) const
     p[QStringLiteral("auto_sigma")] = params.autoSigma;
     p[QStringLiteral("auto_k")] = params.autoK;
     p[QStringLiteral("min_segment_seconds")] = params.minSegmentSeconds;
+    p[QStringLiteral("feature_window_seconds")] = params.featureWindowSeconds;
+    p[QStringLiteral("refine_cuts")] = params.refineCuts;
     root[QStringLiteral("params")] = p;
     QJsonArray cutArray, labelArray, nameArray;
     for (int c : cuts.cuts)
@@ -107,6 +110,11 @@ ProjectFile ProjectFile::load(const QString& path)
     project.params.autoSigma = p.value(QStringLiteral("auto_sigma")).toBool(project.params.autoSigma);
     project.params.autoK = p.value(QStringLiteral("auto_k")).toBool(project.params.autoK);
     project.params.minSegmentSeconds = p.value(QStringLiteral("min_segment_seconds")).toDouble(project.params.minSegmentSeconds);
+    project.params.featureWindowSeconds =
+        p.value(QStringLiteral("feature_window_seconds")).toDouble(project.params.featureWindowSeconds);
+    if (!(project.params.featureWindowSeconds > 0.0) || !std::isfinite(project.params.featureWindowSeconds))
+        throw ParseError(stdPath, 0, 0, "params.feature_window_seconds must be a positive number of seconds");
+    project.params.refineCuts = p.value(QStringLiteral("refine_cuts")).toBool(project.params.refineCuts);
     for (const QJsonValue& v : root.value(QStringLiteral("cuts")).toArray())
         project.cuts.cuts.push_back(v.toInt());
     for (const QJsonValue& v : root.value(QStringLiteral("labels")).toArray())

@@ -62,7 +62,7 @@ std::pair<int, int> parseShard(const std::string& text)
 int runBatch(const std::vector<std::string>& args, std::ostream& out)
 {
     const Arguments a(args, {"out", "jobs", "shard", "sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "min-segment", "window", "asf"},
-                      {"auto", "auto-sigma", "auto-k"});
+                      {"auto", "auto-sigma", "auto-k", "no-refine"});
     if (a.positionals().size() != 1)
         throw UsageError{"batch takes exactly one input folder"};
     const fs::path input = a.positionals()[0];
@@ -105,7 +105,7 @@ int runBatch(const std::vector<std::string>& args, std::ostream& out)
                     o.status = "skipped";
                 } else {
                     const auto clip = std::make_shared<const Clip>(loadClipFrom(a, mine[i].string()));
-                    SegmentationEngine engine(clip);
+                    SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
                     const SegmentationResult r = engine.run(params);
                     const Motion& m = clip->motion;
                     fs::create_directories(result.parent_path());

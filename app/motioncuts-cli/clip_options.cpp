@@ -46,6 +46,7 @@ SegmentationParams segmentationParamsFrom(const Arguments& args)
             throw UsageError{"unknown --features '" + *name + "' (root-distances, joint-angles, quaternions, windowed)"};
         params.featureSet = *set;
     }
+    params.refineCuts = !args.has("no-refine");
     params.autoSigma = args.has("auto") || args.has("auto-sigma");
     params.autoK = args.has("auto") || args.has("auto-k");
     return params;

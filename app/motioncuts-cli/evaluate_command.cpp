@@ -31,6 +31,7 @@ struct Variant {
     const char* name;
     Method method;
     FeatureSet features;
+    bool refine = true; ///< windowed features: re-place the cuts on the per-frame graph
 };
 
 /// The paper's own method (its features), MotionCuts' default and the variants in between,
@@ -39,6 +40,7 @@ const Variant kVariants[] = {
     {"spectral (paper)", Method::Spectral, FeatureSet::RootDistances},
     {"exact", Method::Exact, FeatureSet::RootDistances},
     {"spectral", Method::Spectral, FeatureSet::Windowed},
+    {"exact unrefined", Method::Exact, FeatureSet::Windowed, false},
     {"exact (default)", Method::Exact, FeatureSet::Windowed},
     {"pca", Method::Pca, FeatureSet::Quaternions},
     {"ppca", Method::Ppca, FeatureSet::Quaternions},
@@ -121,6 +123,7 @@ int runEvaluate(const std::vector<std::string>& args, std::ostream& out)
                 SegmentationParams p = base;
                 p.method = v.method;
                 p.featureSet = v.features;
+                p.refineCuts = v.refine;
                 p.k = k;
                 printRow(out, v.name, std::string(featureSetName(v.features)).c_str(), engine.run(p), truth, sourceFps);
             }

@@ -307,8 +307,12 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
                                 out << ' ' << c;
                             out << ")\n";
                         };
-                        if (!objectiveRows)
+                        if (!objectiveRows) {
                             report("exact", engine.run(q).cuts);
+                            SegmentationParams unrefined = q;
+                            unrefined.refineCuts = false;
+                            report("exact unrefined", engine.run(unrefined).cuts);
+                        }
                         for (Objective o : objectives)
                             report(std::string("exact ") + objectiveName(o), exactCuts(engine, *clip, q, o));
                     }

@@ -18,7 +18,7 @@ commands:
   info CLIP.amc [--asf FILE] [--fps F]
   export CLIP.amc --range A:B --out DIR [--format amc|bvh] [--asf FILE] [--force]
   segment CLIP.amc [--sigma S] [--k K] [--method spectral|exact|pca|ppca|gmm] [--auto]
-          [--features NAME] [--window S] [--fps F] [--asf FILE] --out cuts.csv|cuts.json
+          [--features NAME] [--window S] [--no-refine] [--fps F] [--asf FILE] --out cuts.csv|cuts.json
   evaluate --gt FILE [--trial 86_01] [--sweep-sigma] CLIP.amc...
   evaluate-splices [--seed S] [--count N] [--clips-per-splice M|A-B] [--window S,...] [--sweep]
                    [--objective ncut,null,excess,kkm] [--no-auto] DIR...

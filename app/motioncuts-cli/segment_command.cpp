@@ -70,7 +70,7 @@ void preferHugePages(std::size_t bytes)
 int runSegment(const std::vector<std::string>& args, std::ostream& out)
 {
     const Arguments a(args, {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment", "window", "export-graph"},
-                      {"auto", "auto-sigma", "auto-k", "force"});
+                      {"auto", "auto-sigma", "auto-k", "no-refine", "force"});
     if (a.positionals().size() != 1)
         throw UsageError{"segment takes exactly one CLIP.amc"};
     const std::string outPath = a.required("out");
@@ -81,7 +81,7 @@ int runSegment(const std::vector<std::string>& args, std::ostream& out)
     const SegmentationParams params = segmentationParamsFrom(a);
     const auto clip = std::make_shared<const Clip>(loadClipFrom(a, a.positionals()[0]));
     preferHugePages(estimateSegmentationMemory(*clip, params).totalBytes());
-    SegmentationEngine engine(clip);
+    SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
     const SegmentationResult result = engine.run(params);
     if (result.status == SegmentationStatus::Cancelled)
         throw std::runtime_error("segmentation was cancelled");

@@ -57,7 +57,7 @@ Bytes methodSolverBytes(Method method, Bytes n, Bytes k, Bytes band, Bytes keptC
 
 std::size_t MemoryEstimate::totalBytes() const
 {
-    return std::max(featureBytes, featureKeptBytes + similarityBytes + graphBytes + solverBytes);
+    return std::max(featureBytes, featureKeptBytes + similarityBytes + graphBytes + solverBytes + refinementBytes);
 }
 
 MemoryEstimate estimateMemory(int workingFrames, int featureColumns, FeatureSet set, int band, Method method, int k,
@@ -131,6 +131,11 @@ MemoryEstimate estimateSegmentationMemory(const Clip& clip, const SegmentationPa
     MemoryEstimate e = estimateMemory(n, columns, params.featureSet, band, params.method, k, joints);
     if (params.autoK) // the K search is one exact solve for every K up to maxK
         e.solverBytes = std::max(e.solverBytes, exactSolverBytes(Bytes(n), Bytes(suggestion.maxK), Bytes(e.band)));
+    if (params.refineCuts && params.featureSet == FeatureSet::Windowed
+        && (params.method == Method::Exact || params.method == Method::Spectral)) {
+        const MemoryEstimate fine = estimateMemory(n, 4 * others, FeatureSet::Quaternions, band, Method::Exact, k, joints);
+        e.refinementBytes = fine.featureKeptBytes + fine.similarityBytes + fine.graphBytes;
+    }
     return e;
 }
 

@@ -27,8 +27,11 @@ struct MemoryEstimate {
     std::size_t similarityBytes = 0; ///< FrameSimilarity band N x (band + 1) floats plus its work blocks
     std::size_t graphBytes = 0;      ///< W, N x (band + 1) floats
     std::size_t solverBytes = 0;     ///< DP tables / Lanczos basis / baseline work arrays
+    /// Cut refinement (SegmentationParams::refineCuts): the per-frame features, their frame
+    /// similarity and their W, kept next to the windowed ones.
+    std::size_t refinementBytes = 0;
 
-    /// max(feature extraction, kept features + similarity + W + solver).
+    /// max(feature extraction, kept features + similarity + W + solver + refinement).
     std::size_t totalBytes() const;
 };
 

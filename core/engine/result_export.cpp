@@ -48,6 +48,8 @@ JsonMetadata describeResult(const SegmentationResult& result, const std::string&
         {"auto_sigma", p.autoSigma ? "true" : "false"},
         {"auto_k", p.autoK ? "true" : "false"},
         {"min_segment_seconds", number(p.minSegmentSeconds)},
+        {"feature_window_seconds", number(p.featureWindowSeconds)},
+        {"refine_cuts", p.refineCuts ? "true" : "false"},
         {"ncut", number(result.ncutValue)},
         {"status", jsonQuoted(statusName(result.status))},
         {"cuts", cuts},

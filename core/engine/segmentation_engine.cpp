@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,12 @@ namespace {
 
 /// Entries of t = exp(-|i-j|/sigma) below this are dropped from W (see MotionSimilarityGraph).
 constexpr double kTemporalTolerance = kGraphTemporalTolerance;
+/// Features of the graph that re-places the windowed set's cuts: Barbic et al.'s per-frame
+/// joint rotations. On 120 seeded CMU splices (evaluate-splices --seed 2 --count 20, K = truth,
+/// subjects 02/10/16/64/118/124) mean F1 40.4 -> 52.2 at sigma 5 s (34.4 -> 45.1 at 15 s);
+/// per-frame joint angles with velocities gave 41.9, a 0.25 s window 43.1.
+constexpr FeatureSet kRefinementFeatures = FeatureSet::Quaternions;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Identifies a feature matrix: the set, the working rate and the summary window.
 using FeatureKey = std::tuple<FeatureSet, double, double>;
@@ -132,9 +139,30 @@ void setSingleSegment(SegmentationResult& result)
     result.ncutValue = 0.0;
 }
 
-/// Runs result.params.method on the features / W and maps the cuts to source frame numbers.
+/// The exact K-segment Ncut optimum on `fineW` with every cut within `radius` working frames
+/// of `cuts`; `cuts` unchanged when that restricted problem has no feasible answer.
+std::vector<int> refineCuts(const BandedMatrix& fineW, const std::vector<int>& cuts, int radius, int minSegmentFrames,
+                            const ProgressCallback& progress)
+{
+    if (cuts.empty())
+        return cuts;
+    const int n = fineW.size();
+    ExactNcutParams p;
+    p.minSegmentFrames = minSegmentFrames;
+    for (int cut : cuts)
+        p.cutWindows.emplace_back(std::max(1, cut - radius), std::min(n - 1, cut + radius));
+    const Segmentation refined = ExactNcut::segment(fineW, int(cuts.size()) + 1, p, progress);
+    if (refined.status == SegmentationStatus::Cancelled)
+        throw OperationCancelled{};
+    if (!std::isfinite(refined.ncutValue) || refined.cuts.size() != cuts.size())
+        return cuts;
+    return refined.cuts;
+}
+
+/// Runs result.params.method on the features / W (then refines the cuts on `fineW` if given)
+/// and maps the cuts to source frame numbers.
 void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatrix& features, const BandedMatrix& W,
-                 int minSegmentFrames, const ProgressCallback& progress)
+                 const BandedMatrix* fineW, int minSegmentFrames, const ProgressCallback& progress)
 {
     const SegmentationParams& params = result.params;
     Segmentation segmentation;
@@ -176,6 +204,11 @@ void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatr
                                + std::to_string(segmentation.labels.size()) + " labels for "
                                + std::to_string(segmentation.cuts.size() + 1) + " segments");
 
+    if (fineW && isNcutMethod(params.method)) {
+        const int radius = std::max(1, int(std::lround(params.featureWindowSeconds * features.fps)));
+        segmentation.cuts = refineCuts(*fineW, segmentation.cuts, radius, minSegmentFrames, progress);
+        segmentation.ncutValue = kNaN; // of the refined cuts on W, below
+    }
     if (!std::isfinite(segmentation.ncutValue))
         segmentation.ncutValue = contiguousNcutValue(W, segmentation.cuts);
     result.status = segmentation.status;
@@ -200,8 +233,9 @@ struct SegmentationEngine::Cache {
     std::map<std::pair<FeatureKey, double>, std::shared_ptr<const BandedMatrix>> graphs;
 };
 
-SegmentationEngine::SegmentationEngine(std::shared_ptr<const Clip> clip)
+SegmentationEngine::SegmentationEngine(std::shared_ptr<const Clip> clip, Caching caching)
     : m_clip(std::move(clip))
+    , m_caching(caching)
     , m_cache(std::make_unique<Cache>())
 {
     if (!m_clip)
@@ -245,24 +279,30 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graph(const Segmentation
     MemoryEstimate needed = estimateMemory(n, featureMatrix->dimension(), params.featureSet, band, params.method, budgetK);
     needed.featureBytes = 0; // extraction is over; only the kept matrix remains
     requireWithinBudget(needed, params.memoryBudgetBytes);
+    // w's bandwidth is the median distance over the band (FrameSimilarity), so a cached w is
+    // valid only for the same band: one computed for a wider band would give other cuts than
+    // a fresh run. (Short clips, where the band is the whole clip, share one w for every sigma.)
+    std::shared_ptr<const BandedMatrix> graph;
     auto& similarity = m_cache->similarity[featureKey(params)];
-    if (!similarity || similarity->maxOffset() < band) {
-        // Grow generously: dragging sigma upwards should not recompute w at every step.
-        int offset = std::min(std::max(n - 1, 0), std::max(band, similarity ? 2 * similarity->maxOffset() : band));
-        // ... unless the larger band (next to the old one, alive until replaced) breaks the budget.
-        const std::size_t oldBytes = similarity ? similarity->w.memoryBytes() : 0;
-        const std::size_t rest = needed.featureKeptBytes + needed.graphBytes + needed.solverBytes;
-        const MemoryEstimate generous =
-            estimateMemory(n, featureMatrix->dimension(), params.featureSet, offset, params.method, budgetK);
-        if (rest + generous.similarityBytes + oldBytes > params.memoryBudgetBytes)
-            offset = band;
-        if (rest + needed.similarityBytes + oldBytes > params.memoryBudgetBytes)
-            similarity.reset(); // drop the old band first rather than hold both
-        similarity = std::make_shared<const FrameSimilarity>(
-            FrameSimilarity::compute(featureMatrix->values, offset, {}, subRange(progress, 0.4, 0.9)));
+    if (similarity && similarity->maxOffset() != band)
+        similarity.reset(); // before the new one is allocated
+    if (similarity) {
+        graph = std::make_shared<const BandedMatrix>(
+            MotionSimilarityGraph::build(*similarity, params.sigmaFrames, kTemporalTolerance));
+    } else {
+        FrameSimilarity computed = FrameSimilarity::compute(featureMatrix->values, band, {}, subRange(progress, 0.4, 0.9));
+        if (m_caching == Caching::OneShot) {
+            // Turned into W in place: never two N x band matrices alive.
+            graph = std::make_shared<const BandedMatrix>(
+                MotionSimilarityGraph::build(std::move(computed), params.sigmaFrames, kTemporalTolerance));
+        } else {
+            similarity = std::make_shared<const FrameSimilarity>(std::move(computed));
+            graph = std::make_shared<const BandedMatrix>(
+                MotionSimilarityGraph::build(*similarity, params.sigmaFrames, kTemporalTolerance));
+        }
     }
-    auto graph = std::make_shared<const BandedMatrix>(
-        MotionSimilarityGraph::build(*similarity, params.sigmaFrames, kTemporalTolerance));
+    if (!similarity)
+        m_cache->similarity.erase(featureKey(params));
     // Keep recent graphs for quick back-and-forth on sigma, within ~256 MB in all: at 15,000
     // working frames one W is ~80 MB, at 1,000 frames ~4 MB. The map is keyed, not ordered
     // by age, so this drops an arbitrary one: good enough for a cache of a few entries.
@@ -280,8 +320,15 @@ std::vector<float> SegmentationEngine::neighbourSimilarity(const SegmentationPar
     SegmentationParams p = params;
     if (!(p.sigmaFrames > 0.0))
         p.sigmaFrames = 1.0;
-    graph(p); // makes sure the frame similarity exists
-    return m_cache->similarity[featureKey(params)]->neighbourSimilarity();
+    const auto f = features(p);
+    const int band = MotionSimilarityGraph::bandFor(p.sigmaFrames, kTemporalTolerance, f->frameCount());
+    if (m_caching == Caching::Interactive) {
+        graph(p); // the cached w, unless W came from the graph cache after w moved to another band
+        if (const auto& similarity = m_cache->similarity[featureKey(p)]; similarity && similarity->maxOffset() == band)
+            return similarity->neighbourSimilarity();
+    }
+    // w's bandwidth depends on the band: compute this band's.
+    return FrameSimilarity::compute(f->values, band).neighbourSimilarity();
 }
 
 std::vector<int> SegmentationEngine::workingFrameNumbers(const SegmentationParams& params)
@@ -373,7 +420,14 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
                     result.status = SegmentationStatus::Degenerate;
                     setSingleSegment(result);
                 } else {
-                    segmentWith(result, *m_clip, *featureMatrix, *W, minSegmentFrames, subRange(progress, 0.8, 1.0));
+                    std::shared_ptr<const BandedMatrix> fineW;
+                    if (ncut && params.refineCuts && params.featureSet == FeatureSet::Windowed) {
+                        SegmentationParams fine = params;
+                        fine.featureSet = kRefinementFeatures;
+                        fineW = graph(fine, subRange(progress, 0.8, 0.9));
+                    }
+                    segmentWith(result, *m_clip, *featureMatrix, *W, fineW.get(), minSegmentFrames,
+                                subRange(progress, 0.9, 1.0));
                 }
             }
         }

@@ -18,7 +18,18 @@ namespace motioncuts {
 /// Thread-safe: calls are serialised internally; run it from one worker thread.
 class SegmentationEngine {
 public:
-    explicit SegmentationEngine(std::shared_ptr<const Clip> clip);
+    /// What the engine keeps between runs.
+    enum class Caching {
+        /// Every stage (features, frame similarities grown for larger sigmas, recent graphs):
+        /// for the editor, where sigma and K change while the clip stays.
+        Interactive,
+        /// Only what a run with other K reuses (features, W): frame similarities are turned
+        /// into W in place and not kept. For one run per clip (CLI, batch): one N x band
+        /// matrix less alive at the peak.
+        OneShot,
+    };
+
+    explicit SegmentationEngine(std::shared_ptr<const Clip> clip, Caching caching = Caching::Interactive);
     ~SegmentationEngine();
 
     const Clip& clip() const { return *m_clip; }
@@ -42,6 +53,7 @@ public:
 private:
     struct Cache;
     std::shared_ptr<const Clip> m_clip;
+    Caching m_caching;
     std::unique_ptr<Cache> m_cache;
     std::recursive_mutex m_mutex;
 };

@@ -20,6 +20,11 @@ struct SegmentationParams {
     bool autoK = false;              ///< choose K from the data (k ignored)
     double minSegmentSeconds = 1.0;  ///< shortest segment the ncut solvers may report
     double featureWindowSeconds = 2.0; ///< FeatureSet::Windowed: width of the mean/spread window (chosen on CMU splices, evaluate-splices)
+    /// FeatureSet::Windowed with an ncut method: re-place the cuts, each within one window of
+    /// where the windowed graph put it, by the exact Ncut on the graph of per-frame joint
+    /// rotations (FeatureSet::Quaternions, same sigma). The window tells the behaviours apart
+    /// but blurs each boundary over its width; per-frame features place it.
+    bool refineCuts = true;
     /// Bytes a run may use (features, frame similarities, the graph W and the solver's tables,
     /// estimated before allocating; see memory_estimate.h). A run above it is refused with
     /// std::invalid_argument instead of swapping the machine. Default 2 GiB.

@@ -29,6 +29,9 @@ public:
     /// offset). Throws std::invalid_argument when similarity.maxOffset() < bandFor(...):
     /// the caller must recompute the FrameSimilarity with a larger offset.
     static BandedMatrix build(const FrameSimilarity& similarity, double sigmaFrames, double tolerance = 1e-4);
+    /// As above, reusing the similarity's storage for W when its band is exactly the one
+    /// needed (no second N x band matrix alive); otherwise a copy as above.
+    static BandedMatrix build(FrameSimilarity&& similarity, double sigmaFrames, double tolerance = 1e-4);
 };
 
 } // namespace motioncuts

@@ -37,6 +37,15 @@ void validate(int n, int k, const ExactNcutParams& p)
         throw std::invalid_argument("ExactNcut: K = " + std::to_string(k) + " segments of at most "
                                     + std::to_string(p.maxSegmentFrames) + " frames cannot cover N = "
                                     + std::to_string(n) + " frames");
+    if (!p.cutWindows.empty()) {
+        if (p.cutWindows.size() != std::size_t(k - 1))
+            throw std::invalid_argument("ExactNcut: " + std::to_string(p.cutWindows.size()) + " cut windows for K = "
+                                        + std::to_string(k) + " (need K - 1)");
+        for (const auto& [first, last] : p.cutWindows)
+            if (first < 1 || last >= n || first > last)
+                throw std::invalid_argument("ExactNcut: cut window [" + std::to_string(first) + ", " + std::to_string(last)
+                                            + "] is empty or outside (0, " + std::to_string(n) + ")");
+    }
 }
 
 using Objective = ExactNcutParams::Objective;
@@ -304,6 +313,15 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
     ColumnTiles columns(W, std::max(b - 2, 0));
     std::vector<double> longQuotient(blocks, 0.0), longCandidates(kBlock, 0.0);
 
+    // With cut windows, the ends any layer may take: the windows and N.
+    std::vector<char> wanted;
+    if (!params.cutWindows.empty()) {
+        wanted.assign(std::size_t(n) + 1, 0);
+        wanted[std::size_t(n)] = 1;
+        for (const auto& [first, last] : params.cutWindows)
+            std::fill(wanted.begin() + first, wanted.begin() + last + 1, char(1));
+    }
+
     for (int e0 = 1; e0 <= n; e0 += kGroup) {
         const int count = std::min(kGroup, n - e0 + 1);
         {
@@ -373,6 +391,8 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
         if ((e & 63) == 0 && !reportProgress(progress, double(e) / double(n)))
             return cancelled();
 
+        if (!wanted.empty() && !wanted[std::size_t(e)])
+            continue; // no layer may end here: leave them all +inf
         const int sMax = e - minSeg;
         if (sMax < 0)
             continue;
@@ -555,6 +575,14 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
             }
             layer(k)[e] = best;
             arg[std::size_t(k) * stride + std::size_t(e)] = bestS;
+        }
+        if (!params.cutWindows.empty()) {
+            // e as the end of k < K segments is cut k: only inside its window.
+            for (int k = 1; k < K; ++k) {
+                const auto& [first, last] = params.cutWindows[std::size_t(k - 1)];
+                if (e < first || e > last)
+                    layer(k)[e] = kInf;
+            }
         }
         for (int k = 1; k <= K; ++k) {
             double& m = fBlockMin[std::size_t(k) * blocks + std::size_t(e / kBlock)];

@@ -5,6 +5,7 @@
 #include "core/progress.h"
 #include "core/segment/segmentation.h"
 
+#include <utility>
 #include <vector>
 
 namespace motioncuts {
@@ -38,6 +39,12 @@ struct ExactNcutParams {
     /// exact optimum of that restricted problem, NOT necessarily of the unrestricted one. It
     /// makes the DP O(K * N * maxSegmentFrames) instead of O(K * N^2) in the worst case.
     int maxSegmentFrames = 0;
+    /// Allowed positions of each cut, inclusive [first, last] in working frames; empty = anywhere.
+    /// When set it must hold K - 1 windows: cut c (the first frame of segment c + 1) is searched
+    /// in cutWindows[c] only, and the result is the exact optimum of that restricted problem
+    /// (used to refine cuts found on another graph). Only the K-segment optimum is then reported:
+    /// optimalNcutPerK for k' < K is +inf.
+    std::vector<std::pair<int, int>> cutWindows;
 };
 
 /// Optimal contiguous segmentations for every number of segments up to K.
@@ -73,7 +80,8 @@ public:
     /// K-segment optimum on W (N working frames). cuts in W's frame indices; ncutValue is the
     /// optimal objective value (for NormalizedCut the Ncut, 0 for K = 1). Status Cancelled (empty result) if `progress` returned false.
     /// Throws std::invalid_argument when K < 1, K * minSegmentFrames > N, minSegmentFrames < 1,
-    /// maxSegmentFrames < 0, 0 < maxSegmentFrames < minSegmentFrames, or K * maxSegmentFrames < N.
+    /// maxSegmentFrames < 0, 0 < maxSegmentFrames < minSegmentFrames, K * maxSegmentFrames < N,
+    /// or cutWindows of the wrong count, out of (0, N) or with first > last.
     static Segmentation segment(const BandedMatrix& W, int k, const ExactNcutParams& params = {},
                                 const ProgressCallback& progress = {});
 

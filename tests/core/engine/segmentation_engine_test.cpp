@@ -449,6 +449,71 @@ TEST(SegmentationEngine, EqualsDirectCoreCalls)
     EXPECT_DOUBLE_EQ(r.ncutValue, direct.ncutValue);
 }
 
+TEST(SegmentationEngine, RefinedCutsAreTheWindowRestrictedOptimumOnThePerFrameGraph)
+{
+    const auto clip = demoClip();
+    SegmentationParams params; // windowed features, exact Ncut, refinement on
+    params.sigmaFrames = 90.0;
+    params.k = 5;
+    SegmentationEngine engine(clip);
+    SegmentationParams coarseOnly = params;
+    coarseOnly.refineCuts = false;
+    const SegmentationResult coarse = engine.run(coarseOnly);
+    const SegmentationResult refined = engine.run(params);
+    ASSERT_EQ(coarse.cuts.size(), 4u);
+    ASSERT_EQ(refined.cuts.size(), coarse.cuts.size());
+
+    // The same problem by hand: the exact Ncut on the quaternion graph, every cut within one
+    // feature window of the coarse cut (working frames).
+    FeatureOptions options;
+    options.workingFps = params.workingFps;
+    const FeatureMatrix fine = FeatureExtractor::extract(*clip, FeatureSet::Quaternions, options);
+    const int band = MotionSimilarityGraph::bandFor(params.sigmaFrames, 1e-4, fine.frameCount());
+    const BandedMatrix W = MotionSimilarityGraph::build(FrameSimilarity::compute(fine.values, band), params.sigmaFrames);
+    std::vector<int> rowOfFrame(std::size_t(clip->motion.frameCount()) + 1, -1);
+    for (int r = 0; r < fine.frameCount(); ++r)
+        rowOfFrame[std::size_t(fine.sourceRows[std::size_t(r)])] = r;
+    const int radius = int(std::lround(params.featureWindowSeconds * fine.fps));
+    ExactNcutParams solver;
+    solver.minSegmentFrames = int(std::lround(params.minSegmentSeconds * fine.fps));
+    for (int cut : coarse.cuts) {
+        const int row = rowOfFrame[std::size_t(cut - clip->motion.firstFrame)];
+        ASSERT_GE(row, 0);
+        solver.cutWindows.emplace_back(std::max(1, row - radius), std::min(fine.frameCount() - 1, row + radius));
+    }
+    const Segmentation direct = ExactNcut::segment(W, params.k, solver);
+    ASSERT_EQ(direct.cuts.size(), refined.cuts.size());
+    for (std::size_t c = 0; c < direct.cuts.size(); ++c) {
+        EXPECT_EQ(refined.cuts[c], clip->motion.frameNumber(fine.sourceRows[std::size_t(direct.cuts[c])])) << c;
+        EXPECT_LE(std::abs(refined.cuts[c] - coarse.cuts[c]), params.featureWindowSeconds * clip->motion.fps + 4) << c;
+    }
+    // The reported Ncut is that of the refined cuts on the windowed graph the user sees.
+    EXPECT_GE(refined.ncutValue, coarse.ncutValue - 1e-9);
+}
+
+TEST(SegmentationEngine, CachedRunsEqualFreshRunsWhateverTheOrderOfSigmas)
+{
+    // 60 s at 30 fps: the bands of these sigmas are narrower than the clip, so w's
+    // median bandwidth differs per sigma and a cached w must not leak into another sigma.
+    const auto clip = makeClip(1800, 30.0, true, 300);
+    SegmentationEngine cached(clip);
+    for (double sigma : {30.0, 90.0, 45.0, 30.0, 150.0}) {
+        SegmentationParams params;
+        params.sigmaFrames = sigma;
+        params.k = 6;
+        const SegmentationResult r = cached.run(params);
+        const SegmentationResult fresh = SegmentationEngine(clip).run(params);
+        const SegmentationResult oneShot = SegmentationEngine(clip, SegmentationEngine::Caching::OneShot).run(params);
+        EXPECT_EQ(r.cuts, fresh.cuts) << "sigma " << sigma;
+        EXPECT_EQ(r.cuts, oneShot.cuts) << "sigma " << sigma;
+        EXPECT_DOUBLE_EQ(r.ncutValue, fresh.ncutValue) << "sigma " << sigma;
+        EXPECT_DOUBLE_EQ(r.ncutValue, oneShot.ncutValue) << "sigma " << sigma;
+        const std::vector<float> curve = cached.neighbourSimilarity(params);
+        EXPECT_EQ(curve, SegmentationEngine(clip).neighbourSimilarity(params)) << "sigma " << sigma;
+        EXPECT_EQ(curve, SegmentationEngine(clip, SegmentationEngine::Caching::OneShot).neighbourSimilarity(params));
+    }
+}
+
 // --- memory budget --------------------------------------------------------------------------
 
 constexpr int kHourAt120Fps = 432000;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -243,6 +244,86 @@ TEST(ExactNcut, RejectsImpossibleRequests)
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("N = 20"), std::string::npos) << e.what();
     }
+}
+
+// --- cut windows (refinement of cuts found on another graph) --------------------------------
+
+TEST(ExactNcut, CutWindowsSolveTheRestrictedProblemExactly)
+{
+    int cases = 0;
+    for (unsigned seed = 1; seed <= 60; ++seed) {
+        std::mt19937 rng(seed);
+        const int n = 6 + int(rng() % 12); // 6..17
+        const BandedMatrix w = test::randomBandedGraph(n, 1 + int(rng() % unsigned(n)), seed, 0.05 * double(seed % 3));
+        const int k = 2 + int(rng() % 3);
+        const int minLen = 1 + int(rng() % 2);
+        if (k * minLen > n)
+            continue;
+        // Random windows around increasing centres, possibly overlapping or infeasible.
+        ExactNcutParams params;
+        params.minSegmentFrames = minLen;
+        for (int c = 1; c < k; ++c) {
+            const int centre = std::clamp(c * n / k + int(rng() % 3) - 1, 1, n - 1);
+            const int radius = int(rng() % 4);
+            params.cutWindows.emplace_back(std::max(1, centre - radius), std::min(n - 1, centre + radius));
+        }
+        double expected = kInf;
+        std::vector<int> expectedCuts;
+        test::forEachContiguousPartition(n, k, minLen, 0, [&](const std::vector<int>& cuts) {
+            for (std::size_t c = 0; c < cuts.size(); ++c)
+                if (cuts[c] < params.cutWindows[c].first || cuts[c] > params.cutWindows[c].second)
+                    return;
+            const double v = test::denseNcut(w, test::labelsOfCuts(n, cuts));
+            if (v < expected) {
+                expected = v;
+                expectedCuts = cuts;
+            }
+        });
+        const Segmentation s = ExactNcut::segment(w, k, params);
+        if (!std::isfinite(expected)) {
+            EXPECT_FALSE(std::isfinite(s.ncutValue)) << "seed " << seed << ": no partition fits the windows";
+            continue;
+        }
+        ASSERT_EQ(s.cuts.size(), std::size_t(k - 1)) << "seed " << seed;
+        EXPECT_NEAR(s.ncutValue, expected, 1e-9) << "seed " << seed;
+        EXPECT_NEAR(contiguousNcutValue(w, s.cuts), expected, 1e-9) << "seed " << seed;
+        for (std::size_t c = 0; c < s.cuts.size(); ++c) {
+            EXPECT_GE(s.cuts[c], params.cutWindows[c].first) << "seed " << seed;
+            EXPECT_LE(s.cuts[c], params.cutWindows[c].second) << "seed " << seed;
+        }
+        ++cases;
+    }
+    EXPECT_GT(cases, 30);
+}
+
+TEST(ExactNcut, CutWindowsSpanningTheClipGiveTheUnrestrictedOptimum)
+{
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+        const BandedMatrix w = test::randomBandedGraph(300, 40, seed, 0.02);
+        ExactNcutParams params;
+        params.minSegmentFrames = 10;
+        const Segmentation free = ExactNcut::segment(w, 5, params);
+        params.cutWindows.assign(4, {1, 299});
+        const Segmentation windowed = ExactNcut::segment(w, 5, params);
+        EXPECT_EQ(windowed.cuts, free.cuts) << seed;
+        EXPECT_DOUBLE_EQ(windowed.ncutValue, free.ncutValue) << seed;
+    }
+}
+
+TEST(ExactNcut, CutWindowsMustFitTheRequest)
+{
+    const BandedMatrix w = test::randomBandedGraph(20, 3, 1);
+    ExactNcutParams params;
+    params.cutWindows = {{3, 6}};
+    EXPECT_THROW(ExactNcut::segment(w, 3, params), std::invalid_argument); // K - 1 = 2 windows needed
+    params.cutWindows = {{0, 6}};
+    EXPECT_THROW(ExactNcut::segment(w, 2, params), std::invalid_argument); // a cut at 0 is no cut
+    params.cutWindows = {{5, 20}};
+    EXPECT_THROW(ExactNcut::segment(w, 2, params), std::invalid_argument); // nor one at N
+    params.cutWindows = {{7, 6}};
+    EXPECT_THROW(ExactNcut::segment(w, 2, params), std::invalid_argument); // empty
+    params.cutWindows = {{6, 6}};
+    EXPECT_EQ(ExactNcut::segment(w, 2, params).cuts, std::vector<int>{6});
 }
 
 using Objective = ExactNcutParams::Objective;

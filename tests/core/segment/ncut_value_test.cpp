@@ -31,6 +31,20 @@ TEST(NcutValue, ContiguousValueMatchesLabelsOfRuns)
     EXPECT_DOUBLE_EQ(contiguousNcutValue(w, {}), 0.0);
 }
 
+TEST(NcutValue, ContiguousValueMatchesTheDenseDefinitionForAnyBandAndRunLengths)
+{
+    // Bands narrower and wider than the runs: a row's band may reach several later runs.
+    for (unsigned seed = 1; seed <= 40; ++seed) {
+        std::mt19937 rng(seed);
+        const int n = 8 + int(rng() % 60);
+        const BandedMatrix w = test::randomBandedGraph(n, 1 + int(rng() % 40), seed);
+        std::vector<int> cuts;
+        for (int c = 1 + int(rng() % 4); c < n; c += 1 + int(rng() % 9))
+            cuts.push_back(c);
+        EXPECT_NEAR(contiguousNcutValue(w, cuts), test::denseNcut(w, test::labelsOfCuts(n, cuts)), 1e-9) << seed;
+    }
+}
+
 TEST(NcutValue, TwoDisconnectedHalvesCostNothing)
 {
     const BandedMatrix w = test::blockGraph(test::contiguousBlocks({6, 6}), 4, 1.0, 0.0, 0.0, 1);
