@@ -2,11 +2,14 @@
 # SPDX-License-Identifier: MIT
 """Side-by-side peer: scikit-learn's SpectralClustering on the very same W as MotionCuts.
 
-    tests/benchmarks/sklearn_peer.py MOTIONCUTS_CLI CLIP.amc --sigma S --k K [--working-fps F] [--repeats R]
+    tests/benchmarks/sklearn_peer.py MOTIONCUTS_CLI CLIP.amc --sigma S --k K [--working-fps F]
+                                     [--features NAME] [--repeats R]
 
 Times the whole `motioncuts-cli segment` process (reading the file included) and
 scikit-learn's fit alone on W exported by that same run (--export-graph), reports both
-medians, their ratio, and the Ncut value of each answer. Skips (exit 0, a message) when
+medians, their ratio, and the Ncut value of each answer. MotionCuts runs with --no-refine:
+both sides then solve the normalized cut of that one W (refinement re-places the cuts on a
+second, per-frame graph, so its answer is not a cut of W alone). Skips (exit 0, a message) when
 scikit-learn is not installed: `apt-get install python3-sklearn`.
 """
 import argparse
@@ -60,12 +63,15 @@ def main():
     parser.add_argument("--sigma", type=float, default=150)
     parser.add_argument("--k", type=int, default=7)
     parser.add_argument("--working-fps", type=float, default=30)
+    parser.add_argument("--features", default=None, help="MotionCuts feature set (default: its default)")
     parser.add_argument("--repeats", type=int, default=5)
     a = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         out, graph = os.path.join(tmp, "cuts.json"), os.path.join(tmp, "W.bin")
         base = [a.cli, "segment", a.clip, "--sigma", str(a.sigma), "--k", str(a.k),
-                "--working-fps", str(a.working_fps), "--out", out, "--force"]
+                "--working-fps", str(a.working_fps), "--no-refine", "--out", out, "--force"]
+        if a.features:
+            base += ["--features", a.features]
         subprocess.run(base + ["--export-graph", graph], check=True, capture_output=True)
         ours = []
         for _ in range(a.repeats):
@@ -82,7 +88,7 @@ def main():
             labels = model.fit(W).labels_
             theirs.append(time.perf_counter() - t0)
     ours_ms, theirs_ms = statistics.median(ours) * 1e3, statistics.median(theirs) * 1e3
-    print(f"N = {W.shape[0]} working frames, K = {a.k}, sigma = {a.sigma}")
+    print(f"N = {W.shape[0]} working frames, K = {a.k}, sigma = {a.sigma}, features {a.features or 'default'}")
     print(f"motioncuts-cli segment (whole process): {ours_ms:9.1f} ms   Ncut {our_ncut:.4f}")
     print(f"sklearn SpectralClustering.fit only:    {theirs_ms:9.1f} ms   Ncut {ncut(W, labels):.4f}")
     print(f"ratio: {theirs_ms / ours_ms:.1f}x (medians of {a.repeats})")
