@@ -165,18 +165,21 @@ void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatr
                  const BandedMatrix* fineW, int minSegmentFrames, const ProgressCallback& progress)
 {
     const SegmentationParams& params = result.params;
+    // With a refinement the first solve reports up to 0.6, the refinement the rest.
+    const bool refining = fineW && isNcutMethod(params.method);
+    const ProgressCallback solverProgress = refining ? subRange(progress, 0.0, 0.6) : progress;
     Segmentation segmentation;
     switch (params.method) {
     case Method::Exact: {
         ExactNcutParams p;
         p.minSegmentFrames = minSegmentFrames;
-        segmentation = ExactNcut::segment(W, params.k, p, progress);
+        segmentation = ExactNcut::segment(W, params.k, p, solverProgress);
         break;
     }
     case Method::Spectral: {
         SpectralNcutParams p;
         p.minSegmentFrames = minSegmentFrames;
-        segmentation = SpectralNcut::segment(W, params.k, p, progress);
+        segmentation = SpectralNcut::segment(W, params.k, p, solverProgress);
         break;
     }
     case Method::Pca:
@@ -204,9 +207,9 @@ void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatr
                                + std::to_string(segmentation.labels.size()) + " labels for "
                                + std::to_string(segmentation.cuts.size() + 1) + " segments");
 
-    if (fineW && isNcutMethod(params.method)) {
+    if (refining) {
         const int radius = std::max(1, int(std::lround(params.featureWindowSeconds * features.fps)));
-        segmentation.cuts = refineCuts(*fineW, segmentation.cuts, radius, minSegmentFrames, progress);
+        segmentation.cuts = refineCuts(*fineW, segmentation.cuts, radius, minSegmentFrames, subRange(progress, 0.6, 1.0));
         segmentation.ncutValue = kNaN; // of the refined cuts on W, below
     }
     if (!std::isfinite(segmentation.ncutValue))

@@ -491,6 +491,24 @@ TEST(SegmentationEngine, RefinedCutsAreTheWindowRestrictedOptimumOnThePerFrameGr
     EXPECT_GE(refined.ncutValue, coarse.ncutValue - 1e-9);
 }
 
+TEST(SegmentationEngine, ProgressOfARefinedRunNeverGoesBack)
+{
+    SegmentationEngine engine(demoClip());
+    SegmentationParams params; // windowed, exact, refined
+    params.sigmaFrames = 90.0;
+    params.k = 5;
+    std::vector<double> reported;
+    const SegmentationResult r = engine.run(params, [&](double f) {
+        reported.push_back(f);
+        return true;
+    });
+    ASSERT_EQ(r.status, SegmentationStatus::Ok);
+    ASSERT_FALSE(reported.empty());
+    for (std::size_t i = 1; i < reported.size(); ++i)
+        EXPECT_GE(reported[i], reported[i - 1]) << "report " << i;
+    EXPECT_LE(reported.back(), 1.0);
+}
+
 TEST(SegmentationEngine, CachedRunsEqualFreshRunsWhateverTheOrderOfSigmas)
 {
     // 60 s at 30 fps: the bands of these sigmas are narrower than the clip, so w's
