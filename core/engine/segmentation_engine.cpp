@@ -32,7 +32,8 @@ constexpr double kTemporalTolerance = kGraphTemporalTolerance;
 /// Features of the graph that re-places the windowed set's cuts: Barbic et al.'s per-frame
 /// joint rotations. On 120 seeded CMU splices (evaluate-splices --seed 2 --count 20, K = truth,
 /// subjects 02/10/16/64/118/124) mean F1 40.4 -> 52.2 at sigma 5 s (34.4 -> 45.1 at 15 s);
-/// per-frame joint angles with velocities gave 41.9, a 0.25 s window 43.1.
+/// per-frame joint angles with velocities gave 41.9, a 0.25 s window 43.1. Each cut may move
+/// by one feature window (radius 1 s gave 47.8, 3 s 50.9).
 constexpr FeatureSet kRefinementFeatures = FeatureSet::Quaternions;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

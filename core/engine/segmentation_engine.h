@@ -14,7 +14,9 @@
 namespace motioncuts {
 
 /// Runs the whole pipeline on one clip and caches each stage, so that a sigma change
-/// reuses the features and frame similarities, and a K change reuses the graph W.
+/// reuses the features (and the frame similarities while the band stays the same, e.g. a
+/// band covering the whole clip), and a K change reuses the graph W. Results never depend
+/// on what is cached: a run equals the same run on a fresh engine.
 /// Thread-safe: calls are serialised internally; run it from one worker thread.
 class SegmentationEngine {
 public:
