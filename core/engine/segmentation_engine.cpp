@@ -37,8 +37,9 @@ constexpr double kTemporalTolerance = kGraphTemporalTolerance;
 constexpr FeatureSet kRefinementFeatures = FeatureSet::Quaternions;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// Identifies a feature matrix: the set, the working rate and the summary window.
-using FeatureKey = std::tuple<FeatureSet, double, double>;
+/// Identifies a feature matrix: the set, the working rate, the summary window and whether
+/// it is projected onto its leading principal axes.
+using FeatureKey = std::tuple<FeatureSet, double, double, bool>;
 
 /// Scales one progress callback onto the sub-range [from, to].
 ProgressCallback subRange(const ProgressCallback& progress, double from, double to)
@@ -48,26 +49,33 @@ ProgressCallback subRange(const ProgressCallback& progress, double from, double 
     return [progress, from, to](double f) { return progress(from + (to - from) * f); };
 }
 
-FeatureOptions featureOptionsFor(const SegmentationParams& params)
+/// The features a graph is built on. Segmentation: the params' set; the rich sets carry a
+/// few hundred correlated columns, and their leading principal axes keep the frame distances
+/// (and so w) almost unchanged at a fraction of the cost. Refinement: the per-frame joint
+/// rotations, projected the same way (116 columns -> at most 48; the cuts on 86_01/86_09 and
+/// the splice scores of the refinement are unchanged, its w costs about 2.4x less). The
+/// baselines keep the unprojected rotations: Barbic et al.'s methods do their own PCA.
+FeatureKey featureKey(SegmentationEngine::Purpose purpose, const SegmentationParams& params)
 {
-    const FeatureSet set = params.featureSet;
+    if (purpose == SegmentationEngine::Purpose::Refinement)
+        return {kRefinementFeatures, params.workingFps, 0.0, true};
+    // The window only shapes the windowed set; keep one cache entry for the others.
+    const double window = params.featureSet == FeatureSet::Windowed ? params.featureWindowSeconds : 0.0;
+    const bool reduced = params.featureSet == FeatureSet::Windowed || params.featureSet == FeatureSet::JointAngles;
+    return {params.featureSet, params.workingFps, window, reduced};
+}
+
+FeatureOptions featureOptionsFor(const FeatureKey& key)
+{
     FeatureOptions options;
-    options.workingFps = params.workingFps;
-    options.windowSeconds = params.featureWindowSeconds;
-    // The rich sets carry a few hundred correlated columns; their leading principal axes
-    // keep the frame distances (and so w) almost unchanged at a fraction of the cost.
-    if (set == FeatureSet::Windowed || set == FeatureSet::JointAngles) {
+    options.workingFps = std::get<1>(key);
+    if (std::get<2>(key) > 0.0)
+        options.windowSeconds = std::get<2>(key);
+    if (std::get<3>(key)) {
         options.reducedEnergy = 0.99;
         options.maxReducedDimension = 48;
     }
     return options;
-}
-
-FeatureKey featureKey(const SegmentationParams& params)
-{
-    // The window only shapes the windowed set; keep one cache entry for the others.
-    const double window = params.featureSet == FeatureSet::Windowed ? params.featureWindowSeconds : 0.0;
-    return {params.featureSet, params.workingFps, window};
 }
 
 void validate(const SegmentationParams& params)
@@ -251,43 +259,58 @@ SegmentationEngine::~SegmentationEngine() = default;
 std::shared_ptr<const FeatureMatrix> SegmentationEngine::features(const SegmentationParams& params,
                                                                   const ProgressCallback& progress)
 {
+    return featuresFor(Purpose::Segmentation, params, progress);
+}
+
+std::shared_ptr<const FeatureMatrix> SegmentationEngine::featuresFor(Purpose purpose, const SegmentationParams& params,
+                                                                     const ProgressCallback& progress)
+{
     std::lock_guard lock(m_mutex);
-    const FeatureKey key = featureKey(params);
+    const FeatureKey key = featureKey(purpose, params);
     auto& slot = m_cache->features[key];
     if (!slot && m_clip->motion.frameCount() > 0) {
         // Refuse a clip whose features alone would not fit, before extracting them.
         MemoryEstimate estimate = estimateSegmentationMemory(*m_clip, params);
         estimate.featureKeptBytes = estimate.similarityBytes = estimate.graphBytes = estimate.solverBytes = 0;
+        estimate.refinementBytes = 0;
         requireWithinBudget(estimate, params.memoryBudgetBytes);
     }
     if (!slot)
-        slot = std::make_shared<const FeatureMatrix>(FeatureExtractor::extract(
-            *m_clip, params.featureSet, featureOptionsFor(params), progress));
+        slot = std::make_shared<const FeatureMatrix>(
+            FeatureExtractor::extract(*m_clip, std::get<0>(key), featureOptionsFor(key), progress));
     return slot;
 }
 
 std::shared_ptr<const BandedMatrix> SegmentationEngine::graph(const SegmentationParams& params,
                                                               const ProgressCallback& progress)
 {
+    return graphFor(Purpose::Segmentation, params, progress);
+}
+
+std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose, const SegmentationParams& params,
+                                                                 const ProgressCallback& progress)
+{
     std::lock_guard lock(m_mutex);
-    const auto key = std::make_pair(featureKey(params), params.sigmaFrames);
+    const FeatureKey featuresKey = featureKey(purpose, params);
+    const auto key = std::make_pair(featuresKey, params.sigmaFrames);
     if (auto found = m_cache->graphs.find(key); found != m_cache->graphs.end())
         return found->second;
 
-    const auto featureMatrix = features(params, subRange(progress, 0.0, 0.4));
+    const auto featureMatrix = featuresFor(purpose, params, subRange(progress, 0.0, 0.4));
     const int n = featureMatrix->frameCount();
     const int band = MotionSimilarityGraph::bandFor(params.sigmaFrames, kTemporalTolerance, n);
     // Memory budget: the frame similarity and W for this band (and the solver after them)
     // must fit before either is allocated.
     const int budgetK = std::max(1, params.autoK ? SuggestionOptions{}.maxK : params.k);
-    MemoryEstimate needed = estimateMemory(n, featureMatrix->dimension(), params.featureSet, band, params.method, budgetK);
+    MemoryEstimate needed =
+        estimateMemory(n, featureMatrix->dimension(), std::get<0>(featuresKey), band, params.method, budgetK);
     needed.featureBytes = 0; // extraction is over; only the kept matrix remains
     requireWithinBudget(needed, params.memoryBudgetBytes);
     // w's bandwidth is the median distance over the band (FrameSimilarity), so a cached w is
     // valid only for the same band: one computed for a wider band would give other cuts than
     // a fresh run. (Short clips, where the band is the whole clip, share one w for every sigma.)
     std::shared_ptr<const BandedMatrix> graph;
-    auto& similarity = m_cache->similarity[featureKey(params)];
+    auto& similarity = m_cache->similarity[featuresKey];
     if (similarity && similarity->maxOffset() != band)
         similarity.reset(); // before the new one is allocated
     if (similarity) {
@@ -306,7 +329,7 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graph(const Segmentation
         }
     }
     if (!similarity)
-        m_cache->similarity.erase(featureKey(params));
+        m_cache->similarity.erase(featuresKey);
     // Keep recent graphs for quick back-and-forth on sigma, within ~256 MB in all: at 15,000
     // working frames one W is ~80 MB, at 1,000 frames ~4 MB. The map is keyed, not ordered
     // by age, so this drops an arbitrary one: good enough for a cache of a few entries.
@@ -328,7 +351,7 @@ std::vector<float> SegmentationEngine::neighbourSimilarity(const SegmentationPar
     const int band = MotionSimilarityGraph::bandFor(p.sigmaFrames, kTemporalTolerance, f->frameCount());
     if (m_caching == Caching::Interactive) {
         graph(p); // the cached w, unless W came from the graph cache after w moved to another band
-        if (const auto& similarity = m_cache->similarity[featureKey(p)]; similarity && similarity->maxOffset() == band)
+        if (const auto& similarity = m_cache->similarity[featureKey(Purpose::Segmentation, p)]; similarity && similarity->maxOffset() == band)
             return similarity->neighbourSimilarity();
     }
     // w's bandwidth depends on the band: compute this band's.
@@ -426,9 +449,7 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
                 } else {
                     std::shared_ptr<const BandedMatrix> fineW;
                     if (ncut && params.refineCuts && params.featureSet == FeatureSet::Windowed) {
-                        SegmentationParams fine = params;
-                        fine.featureSet = kRefinementFeatures;
-                        fineW = graph(fine, subRange(progress, 0.8, 0.9));
+                        fineW = graphFor(Purpose::Refinement, params, subRange(progress, 0.8, 0.9));
                     }
                     segmentWith(result, *m_clip, *featureMatrix, *W, fineW.get(), minSegmentFrames,
                                 subRange(progress, 0.9, 1.0));

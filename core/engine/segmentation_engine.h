@@ -52,7 +52,16 @@ public:
     /// Source frame number of each working frame.
     std::vector<int> workingFrameNumbers(const SegmentationParams& params);
 
+    /// Which graph a stage belongs to: the one the params describe, or the per-frame graph
+    /// that refines its cuts (SegmentationParams::refineCuts).
+    enum class Purpose { Segmentation, Refinement };
+
 private:
+    std::shared_ptr<const FeatureMatrix> featuresFor(Purpose purpose, const SegmentationParams& params,
+                                                     const ProgressCallback& progress);
+    std::shared_ptr<const BandedMatrix> graphFor(Purpose purpose, const SegmentationParams& params,
+                                                 const ProgressCallback& progress);
+
     struct Cache;
     std::shared_ptr<const Clip> m_clip;
     Caching m_caching;

@@ -463,10 +463,13 @@ TEST(SegmentationEngine, RefinedCutsAreTheWindowRestrictedOptimumOnThePerFrameGr
     ASSERT_EQ(coarse.cuts.size(), 4u);
     ASSERT_EQ(refined.cuts.size(), coarse.cuts.size());
 
-    // The same problem by hand: the exact Ncut on the quaternion graph, every cut within one
-    // feature window of the coarse cut (working frames).
+    // The same problem by hand: the exact Ncut on the graph of the quaternion features (on
+    // their principal axes, 99 % of the variance, at most 48), every cut within one feature
+    // window of the coarse cut (working frames).
     FeatureOptions options;
     options.workingFps = params.workingFps;
+    options.reducedEnergy = 0.99;
+    options.maxReducedDimension = 48;
     const FeatureMatrix fine = FeatureExtractor::extract(*clip, FeatureSet::Quaternions, options);
     const int band = MotionSimilarityGraph::bandFor(params.sigmaFrames, 1e-4, fine.frameCount());
     const BandedMatrix W = MotionSimilarityGraph::build(FrameSimilarity::compute(fine.values, band), params.sigmaFrames);
