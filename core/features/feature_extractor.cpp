@@ -197,26 +197,33 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
 }
 
 /// Mean and standard deviation of every column over a centred window (clipped at the ends),
-/// from prefix sums: O(n * d) whatever the window.
+/// from prefix sums: O(n * d) whatever the window. Column by column: the matrices are
+/// column-major, and one column's prefix sums fit in cache.
 FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSeconds)
 {
     const Eigen::Index n = base.values.rows(), d = base.values.cols();
     const int half = std::max(1, int(std::lround(0.5 * windowSeconds * fps)));
-    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(n + 1, d), sumSq = Eigen::MatrixXd::Zero(n + 1, d);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        sum.row(i + 1) = sum.row(i) + base.values.row(i);
-        sumSq.row(i + 1) = sumSq.row(i) + base.values.row(i).array().square().matrix();
-    }
     Block mean, spread;
     mean.values.resize(n, d);
     spread.values.resize(n, d);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        const Eigen::Index a = std::max<Eigen::Index>(0, i - half), b = std::min<Eigen::Index>(n, i + half + 1);
-        const double count = double(b - a);
-        const Eigen::RowVectorXd m = (sum.row(b) - sum.row(a)) / count;
-        const Eigen::RowVectorXd m2 = (sumSq.row(b) - sumSq.row(a)) / count;
-        mean.values.row(i) = m;
-        spread.values.row(i) = (m2 - m.array().square().matrix()).cwiseMax(0.0).cwiseSqrt();
+    std::vector<double> sum(std::size_t(n) + 1, 0.0), sumSq(std::size_t(n) + 1, 0.0);
+    for (Eigen::Index c = 0; c < d; ++c) {
+        const double* x = base.values.col(c).data();
+        for (Eigen::Index i = 0; i < n; ++i) {
+            sum[std::size_t(i) + 1] = sum[std::size_t(i)] + x[i];
+            sumSq[std::size_t(i) + 1] = sumSq[std::size_t(i)] + x[i] * x[i];
+        }
+        double* m = mean.values.col(c).data();
+        double* sd = spread.values.col(c).data();
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const std::size_t a = std::size_t(std::max<Eigen::Index>(0, i - half));
+            const std::size_t b = std::size_t(std::min<Eigen::Index>(n, i + half + 1));
+            const double count = double(b - a);
+            const double mi = (sum[b] - sum[a]) / count;
+            const double m2 = (sumSq[b] - sumSq[a]) / count;
+            m[i] = mi;
+            sd[i] = std::sqrt(std::max(m2 - mi * mi, 0.0));
+        }
     }
     for (const std::string& name : base.names) {
         mean.names.push_back("mean " + name);
