@@ -310,6 +310,13 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
     // valid only for the same band: one computed for a wider band would give other cuts than
     // a fresh run. (Short clips, where the band is the whole clip, share one w for every sigma.)
     std::shared_ptr<const BandedMatrix> graph;
+    // Only the frame similarities of these params' two graphs stay cached: one per feature
+    // set, rate or window tried would otherwise pile up over an editing session.
+    const FeatureKey segmentationKey = featureKey(Purpose::Segmentation, params);
+    const FeatureKey refinementKey = featureKey(Purpose::Refinement, params);
+    std::erase_if(m_cache->similarity, [&](const auto& entry) {
+        return entry.first != segmentationKey && entry.first != refinementKey;
+    });
     auto& similarity = m_cache->similarity[featuresKey];
     if (similarity && similarity->maxOffset() != band)
         similarity.reset(); // before the new one is allocated
