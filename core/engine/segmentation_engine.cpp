@@ -320,21 +320,17 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
     auto& similarity = m_cache->similarity[featuresKey];
     if (similarity && similarity->maxOffset() != band)
         similarity.reset(); // before the new one is allocated
-    if (similarity) {
-        graph = std::make_shared<const BandedMatrix>(
-            MotionSimilarityGraph::build(*similarity, params.sigmaFrames, kTemporalTolerance));
-    } else {
+    if (!similarity) {
         FrameSimilarity computed = FrameSimilarity::compute(featureMatrix->values, band, {}, subRange(progress, 0.4, 0.9));
-        if (m_caching == Caching::OneShot) {
-            // Turned into W in place: never two N x band matrices alive.
+        if (m_caching == Caching::OneShot) // turned into W in place: never two N x band matrices alive
             graph = std::make_shared<const BandedMatrix>(
                 MotionSimilarityGraph::build(std::move(computed), params.sigmaFrames, kTemporalTolerance));
-        } else {
+        else
             similarity = std::make_shared<const FrameSimilarity>(std::move(computed));
-            graph = std::make_shared<const BandedMatrix>(
-                MotionSimilarityGraph::build(*similarity, params.sigmaFrames, kTemporalTolerance));
-        }
     }
+    if (!graph)
+        graph = std::make_shared<const BandedMatrix>(
+            MotionSimilarityGraph::build(*similarity, params.sigmaFrames, kTemporalTolerance));
     if (!similarity)
         m_cache->similarity.erase(featuresKey);
     // Keep recent graphs for quick back-and-forth on sigma, within ~256 MB in all: at 15,000
