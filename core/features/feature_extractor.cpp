@@ -235,6 +235,8 @@ FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSecon
     return concatenate(blocks, int(n));
 }
 
+constexpr float kLanczosTolerance = 1e-5f;
+
 /// The `count` largest eigenpairs of a symmetric matrix, largest first.
 struct LeadingEigenpairs {
     Eigen::VectorXd values;
@@ -243,11 +245,13 @@ struct LeadingEigenpairs {
 
 /// Only the lower triangle of `symmetric` is read. When few axes of many are wanted, Lanczos
 /// (Spectra) needs about 2 * count products with the matrix instead of a full dense
-/// decomposition: on 86_01's 400 windowed columns and 48 axes, ~3 ms instead of ~70 ms. Its
-/// Ritz values agree with the dense eigenvalues to ~1e-15, so the number of axes chosen for an
-/// energy fraction is the same; the dense solver remains for small matrices and as a fallback.
-/// Each axis is signed so that its largest-magnitude entry is positive (deterministic output
-/// whichever solver ran; distances between frames do not depend on the signs).
+/// decomposition: on 86_01's 400 windowed columns and 48 axes, ~3 ms instead of ~70 ms. It runs
+/// in float (the covariance is a sum of float products anyway): half the memory traffic per
+/// product, 3.2 -> 1.8 ms there, and its subspace is within ~4e-5 of the double one (the bound
+/// is derived in feature_extractor_test.cpp), so the number of axes chosen for an energy
+/// fraction and the cuts are the same. The dense solver remains for small matrices and as a
+/// fallback. Each axis is signed so that its largest-magnitude entry is positive (deterministic
+/// output whichever solver ran; distances between frames do not depend on the signs).
 LeadingEigenpairs leadingEigenpairs(const Eigen::MatrixXd& symmetric, int count)
 {
     const int d = int(symmetric.cols());
@@ -255,13 +259,15 @@ LeadingEigenpairs leadingEigenpairs(const Eigen::MatrixXd& symmetric, int count)
     const int ncv = std::min(d, std::max(2 * count + 1, count + 20));
     bool solved = false;
     if (d >= 128 && ncv < d) {
-        Spectra::DenseSymMatProd<double, Eigen::Lower> op(symmetric);
-        Spectra::SymEigsSolver<Spectra::DenseSymMatProd<double, Eigen::Lower>> lanczos(op, count, ncv);
+        const Eigen::MatrixXf single = symmetric.cast<float>();
+        Spectra::DenseSymMatProd<float, Eigen::Lower> op(single);
+        Spectra::SymEigsSolver<Spectra::DenseSymMatProd<float, Eigen::Lower>> lanczos(op, count, ncv);
         lanczos.init(); // Spectra's fixed-seed start vector: deterministic
-        lanczos.compute(Spectra::SortRule::LargestAlge, 1000, 1e-12);
+        // Converged when each residual is below 1e-5 |lambda|: float can resolve that.
+        lanczos.compute(Spectra::SortRule::LargestAlge, 1000, kLanczosTolerance);
         if (lanczos.info() == Spectra::CompInfo::Successful) {
-            out.values = lanczos.eigenvalues();
-            out.vectors = lanczos.eigenvectors();
+            out.values = lanczos.eigenvalues().cast<double>();
+            out.vectors = lanczos.eigenvectors().cast<double>();
             solved = true;
         }
     }
@@ -332,7 +338,8 @@ void FeatureExtractor::reduceDimension(FeatureMatrix& features, double energy, i
     if (x.rows() < 2 || x.cols() <= 1 || !(energy > 0.0))
         return;
     const Eigen::RowVectorXd mean = x.colwise().mean();
-    const Eigen::MatrixXd centred = x.rowwise() - mean;
+    // Centred once, in float: the covariance and the projection both read it.
+    const Eigen::MatrixXf centred = (x.rowwise() - mean).cast<float>();
     // Covariance is d x d (d <= a few hundred), cheaper than an SVD of the n x d data. It is the
     // sum of float rank updates over blocks of kBlock rows, each added into a double total:
     // float doubles the SIMD width (the whole `segment` process on 86_01: 160 -> 145 ms at
@@ -344,12 +351,10 @@ void FeatureExtractor::reduceDimension(FeatureMatrix& features, double energy, i
     constexpr Eigen::Index kBlock = 256;
     Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
     Eigen::MatrixXf blockCovariance(d, d);
-    Eigen::MatrixXf blockRows;
     for (Eigen::Index r0 = 0; r0 < x.rows(); r0 += kBlock) {
         const Eigen::Index rows = std::min(kBlock, x.rows() - r0);
-        blockRows = centred.middleRows(r0, rows).cast<float>();
         blockCovariance.setZero();
-        blockCovariance.selfadjointView<Eigen::Lower>().rankUpdate(blockRows.transpose());
+        blockCovariance.selfadjointView<Eigen::Lower>().rankUpdate(centred.middleRows(r0, rows).transpose());
         covariance.triangularView<Eigen::Lower>() += blockCovariance.cast<double>();
     }
     covariance.triangularView<Eigen::Lower>() *= 1.0 / double(x.rows() - 1);
@@ -363,7 +368,8 @@ void FeatureExtractor::reduceDimension(FeatureMatrix& features, double energy, i
     while (keep < int(eig.values.size()) && acc < energy * total)
         acc += std::max(eig.values[keep++], 0.0);
     keep = std::max(keep, 1);
-    x = centred * eig.vectors.leftCols(keep);
+    // The projection in float too: its relative error (~d u) is far below w's float storage.
+    x = (centred * eig.vectors.leftCols(keep).cast<float>()).cast<double>();
     features.names.clear();
     for (int k = 0; k < keep; ++k)
         features.names.push_back("pc" + std::to_string(k + 1));

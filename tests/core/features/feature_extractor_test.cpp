@@ -64,25 +64,46 @@ double gramDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
 /// in any summation order; the double sums over blocks add ~1e-16. So
 ///   |E_ab| <= (gamma_256 + 3u) sum_k |x_ka x_kb| / (n - 1) <= (gamma_256 + 3u) sqrt(C_aa C_bb)
 /// (Cauchy-Schwarz), hence ||E||_2 <= ||E||_F <= (gamma_256 + 3u) trace(C) =: eps.
-double floatCovarianceBound(const Eigen::MatrixXd& x)
+///
+/// With many columns (`lanczos`) the axes come from Lanczos in float on fl(C + E): they are exact
+/// eigenvectors of C + E + F, where F holds the rounding of the matrix to float (<= u ||C||_F),
+/// the float products (<= gamma_d ||C||_F) and the residual Lanczos accepts (1e-5 |lambda|, from
+/// feature_extractor.cpp), each <= its factor times trace(C).
+double gamma(double count) { const double u = std::ldexp(1.0, -24); return count * u / (1.0 - count * u); }
+
+double floatCovarianceBound(const Eigen::MatrixXd& x, bool lanczos = false)
 {
     const Eigen::MatrixXd centred = x.rowwise() - x.colwise().mean();
-    const double u = std::ldexp(1.0, -24), b = 256.0;
-    return (b * u / (1.0 - b * u) + 3.0 * u) * centred.squaredNorm() / double(x.rows() - 1);
+    const double u = std::ldexp(1.0, -24);
+    const double factor = gamma(256.0) + 3.0 * u + (lanczos ? u + gamma(double(x.cols())) + 1e-5 : 0.0);
+    return factor * centred.squaredNorm() / double(x.rows() - 1);
+}
+
+/// The projection is a float product of the rounded centred data with the rounded axes: each
+/// entry is off by <= (gamma_d + 2u) ||x_i|| (unit axes), so the projection P' of rank `keep` has
+/// ||P' - P||_F <= r ||P||_F, r = (gamma_d + 2u) sqrt(keep) ||X||_F / ||P||_F, and its Gram
+/// matrix ||P'P'^T - PP^T||_F <= (2r + r^2) ||P||_F^2 <= sqrt(keep) (2r + r^2) ||PP^T||_F.
+double floatProjectionBound(const Eigen::MatrixXd& x, const Eigen::MatrixXd& reference)
+{
+    const Eigen::MatrixXd centred = x.rowwise() - x.colwise().mean();
+    const double keep = double(reference.cols());
+    const double u = std::ldexp(1.0, -24);
+    const double r = (gamma(double(x.cols())) + 2.0 * u) * std::sqrt(keep) * centred.norm() / reference.norm();
+    return std::sqrt(keep) * (2.0 * r + r * r);
 }
 
 /// Bound on gramDifference between the projections on the leading `keep` axes of C and of
 /// C + E: with X = U S W^T, ||X (P - Q) X^T||_F <= s_1^2 ||P - Q||_F <= ||X P X^T||_F ||P - Q||_F,
 /// ||P - Q||_F = sqrt(2) ||sin Theta||_F <= sqrt(2 keep) eps / (delta - eps) (Davis-Kahan,
 /// delta = lambda_keep - lambda_keep+1 of C, valid while delta > eps).
-double subspaceBound(const Eigen::MatrixXd& x, int keep)
+double subspaceBound(const Eigen::MatrixXd& x, int keep, bool lanczos)
 {
     const Eigen::MatrixXd centred = x.rowwise() - x.colwise().mean();
     const Eigen::VectorXd values =
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(centred.transpose() * centred / double(x.rows() - 1))
             .eigenvalues()
             .reverse();
-    const double eps = floatCovarianceBound(x);
+    const double eps = floatCovarianceBound(x, lanczos);
     const double delta = values[keep - 1] - values[keep];
     return delta > eps ? std::sqrt(2.0 * keep) * eps / (delta - eps) : 1.0;
 }
@@ -91,7 +112,7 @@ double subspaceBound(const Eigen::MatrixXd& x, int keep)
 /// dropped axes i <= keep < j mix by (Q - P)_ij ~ E_ij / (lambda_i - lambda_j), |E_ij| <= eps, so
 ///   ||X (P - Q) X^T||_F / ||X P X^T||_F
 ///     ~<= eps sqrt(2 sum_{i <= keep < j} lambda_i lambda_j / (lambda_i - lambda_j)^2) / sqrt(sum_{i <= keep} lambda_i^2).
-double weightedSubspaceBound(const Eigen::MatrixXd& x, int keep)
+double weightedSubspaceBound(const Eigen::MatrixXd& x, int keep, bool lanczos)
 {
     const Eigen::MatrixXd centred = x.rowwise() - x.colwise().mean();
     const Eigen::VectorXd values =
@@ -104,7 +125,7 @@ double weightedSubspaceBound(const Eigen::MatrixXd& x, int keep)
         for (int j = keep; j < int(values.size()); ++j)
             mixing += std::max(values[j], 0.0) * values[i] / ((values[i] - values[j]) * (values[i] - values[j]));
     }
-    return floatCovarianceBound(x) * std::sqrt(2.0 * mixing / kept);
+    return floatCovarianceBound(x, lanczos) * std::sqrt(2.0 * mixing / kept);
 }
 
 TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
@@ -115,8 +136,9 @@ TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
         spread[c] = std::exp(-0.06 * c);
     FeatureMatrix f = plantedData(900, spread, 7);
     const Eigen::MatrixXd reference = denseReference(f.values, 0.99, 48);
-    const double eps = floatCovarianceBound(f.values);
-    const double bound = weightedSubspaceBound(f.values, int(reference.cols()));
+    const double eps = floatCovarianceBound(f.values, true);
+    const double bound = weightedSubspaceBound(f.values, int(reference.cols()), true)
+                         + floatProjectionBound(f.values, reference);
     FeatureExtractor::reduceDimension(f, 0.99, 48);
     ASSERT_EQ(f.values.cols(), reference.cols());
     EXPECT_GT(f.values.cols(), 20);
@@ -131,7 +153,8 @@ TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
             EXPECT_GE(cov(a, a), cov(a + 1, a + 1));
         }
         for (int b = 0; b < a; ++b)
-            EXPECT_NEAR(cov(a, b), 0.0, 1e-9 * cov(0, 0) + eps); // V^T (C + E) V: off-diagonal <= ||E||_2
+            // V^T (C + E + F) V is diagonal, so off-diagonal <= ||E + F||_2, plus the projection's rounding.
+            EXPECT_NEAR(cov(a, b), 0.0, 1e-9 * cov(0, 0) + eps + bound * cov(0, 0));
     }
 }
 
@@ -139,10 +162,13 @@ TEST(FeatureExtractorReduceDimension, CapsTheDimensionOnAFlatSpectrum)
 {
     FeatureMatrix f = plantedData(500, Eigen::VectorXd::Ones(200), 11);
     const Eigen::MatrixXd reference = denseReference(f.values, 0.99, 48);
+    const double rounding = floatProjectionBound(f.values, reference) / std::sqrt(48.0); // 2r + r^2
     FeatureExtractor::reduceDimension(f, 0.99, 48);
     ASSERT_EQ(f.values.cols(), 48);
-    // A flat spectrum has no well-defined leading subspace, so compare energies, not spans.
-    EXPECT_NEAR(f.values.squaredNorm(), reference.squaredNorm(), 1e-6 * reference.squaredNorm());
+    // A flat spectrum has no well-defined leading subspace, so compare energies, not spans: any
+    // 48 of these 200 directions hold ~24% of it, the dropped 152 the rest.
+    EXPECT_NEAR(f.values.squaredNorm(), reference.squaredNorm(), (1e-6 + rounding) * reference.squaredNorm());
+    EXPECT_LT(rounding, 0.1);
 }
 
 TEST(FeatureExtractorReduceDimension, KeepsExactlyThePlantedAxes)
@@ -151,9 +177,11 @@ TEST(FeatureExtractorReduceDimension, KeepsExactlyThePlantedAxes)
     spread.head(5).setConstant(1.0);
     FeatureMatrix f = plantedData(400, spread, 3);
     const Eigen::MatrixXd reference = denseReference(f.values, 0.99, 48);
+    const double bound = subspaceBound(f.values, 5, true) + floatProjectionBound(f.values, reference);
     FeatureExtractor::reduceDimension(f, 0.99, 48);
     EXPECT_EQ(f.values.cols(), 5);
-    EXPECT_LT(gramDifference(f.values, reference), 1e-9);
+    EXPECT_LT(bound, 1e-3); // a wrong axis would be off by ~1
+    EXPECT_LT(gramDifference(f.values, reference), 1e-9 + bound);
 }
 
 TEST(FeatureExtractorReduceDimension, FewColumnsUseTheDenseSolver)
@@ -163,7 +191,7 @@ TEST(FeatureExtractorReduceDimension, FewColumnsUseTheDenseSolver)
         spread[c] = 1.0 / (1.0 + c);
     FeatureMatrix f = plantedData(200, spread, 5);
     const Eigen::MatrixXd reference = denseReference(f.values, 0.9, 64);
-    const double bound = subspaceBound(f.values, int(reference.cols()));
+    const double bound = subspaceBound(f.values, int(reference.cols()), false) + floatProjectionBound(f.values, reference);
     FeatureExtractor::reduceDimension(f, 0.9, 64);
     ASSERT_EQ(f.values.cols(), reference.cols());
     EXPECT_LT(bound, 1e-2); // a clear gap: the bound still tells a wrong axis (~0.05) apart
