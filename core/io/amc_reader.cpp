@@ -183,7 +183,8 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
         const size_t position = current.size();
         if (position < predicted.size()) {
             const int guess = predicted[position];
-            if (equalsIgnoringCase(token, skeleton.bones[size_t(guess)].name))
+            const std::string& name = skeleton.bones[size_t(guess)].name;
+            if (token == name || equalsIgnoringCase(token, name)) // exact first: the usual case, inline
                 bone = guess;
         }
         if (bone < 0)

@@ -43,33 +43,9 @@ TextScanner::TextScanner(std::string_view text, const std::string& path, std::st
         m_next = kBom.size();
 }
 
-bool TextScanner::nextLine()
+void TextScanner::failLongLine() const
 {
-    if (m_next >= m_text.size()) {
-        m_line = {};
-        m_cursor = 0;
-        return false;
-    }
-    m_lineStart = m_next;
-    ++m_lineNumber;
-    const size_t remaining = m_text.size() - m_next;
-    // Look no further than the limit (+ CR LF): a 50 MB line costs 1 MiB of scanning, not 50.
-    const size_t window = std::min(remaining, kMaxLineBytes + 2);
-    const char* begin = m_text.data() + m_next;
-    const char* eol = static_cast<const char*>(std::memchr(begin, '\n', window));
-    if (!eol && remaining > window)
-        throw ParseError(m_path, m_lineNumber, 0,
-                         "line is longer than the 1 MiB limit; expected a text file with short lines");
-    size_t length = eol ? size_t(eol - begin) : remaining;
-    m_next += eol ? length + 1 : length;
-    if (length > 0 && begin[length - 1] == '\r')
-        --length;
-    if (length > kMaxLineBytes)
-        throw ParseError(m_path, m_lineNumber, 0,
-                         "line is longer than the 1 MiB limit; expected a text file with short lines");
-    m_line = std::string_view(begin, length);
-    m_cursor = 0;
-    return true;
+    throw ParseError(m_path, m_lineNumber, 0, "line is longer than the 1 MiB limit; expected a text file with short lines");
 }
 
 bool TextScanner::nextContentLine()
@@ -88,23 +64,6 @@ void TextScanner::pushBack()
     --m_lineNumber;
     m_line = {};
     m_cursor = 0;
-}
-
-std::string_view TextScanner::nextToken()
-{
-    const size_t n = m_line.size();
-    size_t i = m_cursor;
-    while (i < n && isSeparator(m_line[i]))
-        ++i;
-    if (i >= n || m_line[i] == '#') {
-        m_cursor = n;
-        return {};
-    }
-    const size_t start = i;
-    while (i < n && !isSeparator(m_line[i]))
-        ++i;
-    m_cursor = i;
-    return m_line.substr(start, i - start);
 }
 
 bool TextScanner::lineDone()

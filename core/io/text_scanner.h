@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -72,6 +73,8 @@ public:
     static bool parseShortDecimal(const char* first, const char* last, double& value, const char*& stop);
 
 private:
+    [[noreturn]] void failLongLine() const;
+
     bool isSeparator(char c) const
     {
         return isSpace(c) || (!m_separators.empty() && m_separators.find(c) != std::string_view::npos);
@@ -141,6 +144,51 @@ inline bool TextScanner::parseShortDecimal(const char* first, const char* last, 
     value = negative ? -v : v;
     stop = p;
     return true;
+}
+
+// Inline: the AMC reader calls these once per line (~130k lines for 86_01).
+inline bool TextScanner::nextLine()
+{
+    if (m_next >= m_text.size()) {
+        m_line = {};
+        m_cursor = 0;
+        return false;
+    }
+    m_lineStart = m_next;
+    ++m_lineNumber;
+    const size_t remaining = m_text.size() - m_next;
+    // Look no further than the limit (+ CR LF): a 50 MB line costs 1 MiB of scanning, not 50.
+    const size_t window = remaining < kMaxLineBytes + 2 ? remaining : kMaxLineBytes + 2;
+    const char* begin = m_text.data() + m_next;
+    const char* eol = static_cast<const char*>(std::memchr(begin, '\n', window));
+    if (!eol && remaining > window)
+        failLongLine();
+    size_t length = eol ? size_t(eol - begin) : remaining;
+    m_next += eol ? length + 1 : length;
+    if (length > 0 && begin[length - 1] == '\r')
+        --length;
+    if (length > kMaxLineBytes)
+        failLongLine();
+    m_line = std::string_view(begin, length);
+    m_cursor = 0;
+    return true;
+}
+
+inline std::string_view TextScanner::nextToken()
+{
+    const size_t n = m_line.size();
+    size_t i = m_cursor;
+    while (i < n && isSeparator(m_line[i]))
+        ++i;
+    if (i >= n || m_line[i] == '#') {
+        m_cursor = n;
+        return {};
+    }
+    const size_t start = i;
+    while (i < n && !isSeparator(m_line[i]))
+        ++i;
+    m_cursor = i;
+    return m_line.substr(start, i - start);
 }
 
 /// ASCII case-insensitive equality (keywords and bone names).
