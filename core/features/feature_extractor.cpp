@@ -89,14 +89,13 @@ PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const Pr
     poses.joints = int(clip.skeleton.bones.size());
     poses.positions.resize(rows.size() * size_t(poses.joints));
     poses.rootRotations.resize(rows.size());
-    std::vector<glm::dmat3> rotations(static_cast<size_t>(poses.joints));
     for (size_t i = 0; i < rows.size(); ++i) {
         if (i % 256 == 0)
             checkCancelled(progress, 0.5 * double(i) / double(rows.size()));
-        fk.computeFrame(clip.motion.frame(rows[i]), clip.motion.anglesInDegrees,
-                        std::span<glm::dvec3>(poses.positions.data() + i * size_t(poses.joints), size_t(poses.joints)),
-                        rotations);
-        poses.rootRotations[i] = rotations[0];
+        const auto frame = clip.motion.frame(rows[i]);
+        fk.computeFrame(frame, clip.motion.anglesInDegrees,
+                        std::span<glm::dvec3>(poses.positions.data() + i * size_t(poses.joints), size_t(poses.joints)));
+        poses.rootRotations[i] = fk.rootRotation(frame, clip.motion.anglesInDegrees);
     }
     return poses;
 }

@@ -46,6 +46,9 @@ public:
     void computeFrame(std::span<const double> channels, bool anglesInDegrees, std::span<glm::dvec3> positions,
                       std::span<glm::dmat3> rotations = {}) const;
 
+    /// The root's world rotation G_0 for one frame (what computeFrame's rotations[0] holds).
+    glm::dmat3 rootRotation(std::span<const double> channels, bool anglesInDegrees) const;
+
     /// Each bone's local rotation L_b = C_b * M_b * C_b^-1 for one frame (L_0 = G_root).
     /// This is the rotation a BVH joint at the start of bone b carries.
     void computeLocalRotations(std::span<const double> channels, bool anglesInDegrees,
@@ -68,7 +71,9 @@ private:
         int parent = -1;
         glm::dmat3 c{1.0};
         glm::dmat3 cInverse{1.0};
+        glm::dmat3 fromParentAxes{1.0}; ///< C_p^-1 C_b (the root: C_0)
         glm::dvec3 direction{0.0};
+        glm::dvec3 localDirection{0.0}; ///< C_b^-1 direction
         double lengthMetres = 0.0;
         std::vector<std::pair<int, int>> rotationDofs; ///< (axis, channel index) in dof order
         int lengthChannel = -1;
@@ -76,6 +81,8 @@ private:
     };
 
     glm::dmat3 localRotation(const BoneData& bone, std::span<const double> channels, double toRadians) const;
+    /// x = x * M_b (the bone's motion rotation), column by column.
+    static void applyMotion(const BoneData& bone, std::span<const double> channels, double toRadians, glm::dmat3& x);
 
     std::vector<BoneData> m_bones;
     glm::dvec3 m_rootOffsetMetres{0.0};
