@@ -12,12 +12,22 @@ option(MOTIONCUTS_BUILD_TESTS "Build the test suite" ON)
 option(MOTIONCUTS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MOTIONCUTS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(MOTIONCUTS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(MOTIONCUTS_NATIVE_ARCH "Optimise for the building machine's CPU (-march=native); off for binaries that run elsewhere" OFF)
 set(MOTIONCUTS_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Folder holding the real CMU clips (cmu/86, cmu/other); tests skip without it")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(spectra 1.0 REQUIRED CONFIG)
 find_package(glm REQUIRED)
+
+# The hot loops are float GEMMs (covariance, w, projection) and Lanczos products: the
+# machine's full vector width (AVX2/AVX-512 over x86-64's SSE2) is 1.5x on a whole `segment`
+# run (86_01 at 30 fps, README). Results agree to float rounding, not bit for bit.
+# GCC 12 warns inside its own AVX-512 headers (bug 105593, '__Y' may be used uninitialized);
+# the generic dev build keeps that warning for our code.
+if(MOTIONCUTS_NATIVE_ARCH)
+  add_compile_options(-march=native -Wno-maybe-uninitialized)
+endif()
 
 # Warnings are a per-target property, applied through this interface target.
 add_library(motioncuts_warnings INTERFACE)

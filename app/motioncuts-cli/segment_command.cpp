@@ -21,6 +21,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <system_error>
 
 namespace motioncuts::cli {
 
@@ -79,6 +80,14 @@ int runSegment(const std::vector<std::string>& args, std::ostream& out)
         throw UsageError{"--out must end in .csv or .json, got '" + outPath + "'"};
 
     const SegmentationParams params = segmentationParamsFrom(a);
+    {
+        // The file's text and the motion decoded from it (~0.6 bytes per byte of text) from
+        // huge pages too; unreadable paths are reported by loadClipFrom.
+        std::error_code ec;
+        const auto bytes = std::filesystem::file_size(a.positionals()[0], ec);
+        if (!ec)
+            preferHugePages(std::size_t(bytes) * 2);
+    }
     const auto clip = std::make_shared<const Clip>(loadClipFrom(a, a.positionals()[0]));
     preferHugePages(estimateSegmentationMemory(*clip, params).totalBytes());
     SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
