@@ -18,46 +18,55 @@ namespace motioncuts {
 
 namespace {
 
-/// A block of columns that is scaled as a whole (unit total variance).
-struct Block {
-    Eigen::MatrixXd values;
-    std::vector<std::string> names;
-};
-
 void checkCancelled(const ProgressCallback& progress, double fraction)
 {
     if (!reportProgress(progress, fraction))
         throw OperationCancelled{};
 }
 
-/// Standardises the block's columns (dropping constant ones), then divides by
-/// sqrt(columns) so the block's total variance is 1.
-void normaliseBlock(Block& block)
+constexpr double kConstantSpread = 1e-9; // standardiseColumns' default epsilon
+
+/// In place, columns [first, first + count) of x as one block: each is z-scored and then divided
+/// by sqrt(block columns that vary), so the block's total variance is 1. Columns whose spread is
+/// below kConstantSpread are marked in `constant` (dropped by dropConstantColumns). The blocks of
+/// a feature set share one matrix: no per-block copies, no concatenation.
+void normaliseBlock(Eigen::MatrixXd& x, Eigen::Index first, Eigen::Index count, std::vector<char>& constant)
 {
-    FeatureMatrix tmp;
-    tmp.values = std::move(block.values);
-    tmp.names = std::move(block.names);
-    FeatureExtractor::standardiseColumns(tmp);
-    if (tmp.values.cols() > 0)
-        tmp.values /= std::sqrt(double(tmp.values.cols()));
-    block.values = std::move(tmp.values);
-    block.names = std::move(tmp.names);
+    const Eigen::Index n = x.rows();
+    std::vector<double> means(static_cast<std::size_t>(count)), spreads(static_cast<std::size_t>(count));
+    Eigen::Index varying = 0;
+    for (Eigen::Index c = 0; c < count; ++c) {
+        const auto column = x.col(first + c);
+        const double mean = column.mean();
+        const double sd = std::sqrt((column.array() - mean).square().sum() / double(n));
+        means[std::size_t(c)] = mean;
+        spreads[std::size_t(c)] = sd;
+        const bool flat = !(sd > kConstantSpread);
+        constant[std::size_t(first + c)] = flat;
+        varying += flat ? 0 : 1;
+    }
+    const double blockScale = varying > 0 ? 1.0 / std::sqrt(double(varying)) : 1.0;
+    for (Eigen::Index c = 0; c < count; ++c)
+        if (!constant[std::size_t(first + c)])
+            x.col(first + c) = (x.col(first + c).array() - means[std::size_t(c)]) * (blockScale / spreads[std::size_t(c)]);
 }
 
-FeatureMatrix concatenate(std::vector<Block>& blocks, int rows)
+/// Removes the columns marked constant (and their names), moving the others left in place.
+void dropConstantColumns(FeatureMatrix& f, const std::vector<char>& constant)
 {
-    Eigen::Index cols = 0;
-    for (const Block& b : blocks)
-        cols += b.values.cols();
-    FeatureMatrix out;
-    out.values.resize(rows, cols);
-    Eigen::Index at = 0;
-    for (Block& b : blocks) {
-        out.values.middleCols(at, b.values.cols()) = b.values;
-        at += b.values.cols();
-        out.names.insert(out.names.end(), b.names.begin(), b.names.end());
+    Eigen::Index kept = 0;
+    std::vector<std::string> names;
+    for (Eigen::Index c = 0; c < f.values.cols(); ++c) {
+        if (constant[std::size_t(c)])
+            continue;
+        if (kept != c)
+            f.values.col(kept) = f.values.col(c);
+        names.push_back(std::move(f.names[std::size_t(c)]));
+        ++kept;
     }
-    return out;
+    if (kept != f.values.cols())
+        f.values.conservativeResize(Eigen::NoChange, kept);
+    f.names = std::move(names);
 }
 
 /// Rotation about world Y that turns the root's facing direction onto +Z.
@@ -125,9 +134,9 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
     const std::vector<int> offsets = skeleton.channelOffsets();
     const double toRadians = motion.anglesInDegrees ? std::numbers::pi / 180.0 : 1.0;
 
-    // Block 1: sin/cos of every non-root rotation dof (wrap-free angle representation).
+    // Three blocks side by side in one matrix: angles | attitude | velocities.
+    FeatureMatrix out;
     std::vector<int> angleChannels;
-    Block angles;
     for (size_t b = 1; b < skeleton.bones.size(); ++b) {
         const Bone& bone = skeleton.bones[b];
         for (size_t d = 0; d < bone.dofs.size(); ++d) {
@@ -135,42 +144,46 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
                 continue;
             angleChannels.push_back(offsets[b] + int(d));
             const std::string name = bone.name + "." + std::string(channelName(bone.dofs[d]));
-            angles.names.push_back("sin " + name);
-            angles.names.push_back("cos " + name);
+            out.names.push_back("sin " + name);
+            out.names.push_back("cos " + name);
         }
     }
-    angles.values.resize(n, Eigen::Index(2 * angleChannels.size()));
+    const Eigen::Index angleColumns = Eigen::Index(2 * angleChannels.size());
+    const PoseSamples poses = samplePoses(clip, rows, progress);
+    const int joints = poses.joints;
+    constexpr Eigen::Index attitudeColumns = 7;
+    const Eigen::Index velocityColumns = Eigen::Index(3 * (joints - 1) + 4);
+    out.values.resize(n, angleColumns + attitudeColumns + velocityColumns);
+
+    // Block 1: sin/cos of every non-root rotation dof (wrap-free angle representation).
     for (int i = 0; i < n; ++i) {
         const auto frame = motion.frame(rows[size_t(i)]);
         for (size_t c = 0; c < angleChannels.size(); ++c) {
             const double a = frame[size_t(angleChannels[c])] * toRadians;
-            angles.values(i, Eigen::Index(2 * c)) = std::sin(a);
-            angles.values(i, Eigen::Index(2 * c + 1)) = std::cos(a);
+            out.values(i, Eigen::Index(2 * c)) = std::sin(a);
+            out.values(i, Eigen::Index(2 * c + 1)) = std::cos(a);
         }
     }
 
-    // Blocks 2 and 3 need poses: root attitude and height; velocities in the heading frame.
-    const PoseSamples poses = samplePoses(clip, rows, progress);
-    const int joints = poses.joints;
-    Block attitude;
-    attitude.values.resize(n, 7);
-    attitude.names = {"root up.x", "root up.y", "root up.z", "root fwd.x", "root fwd.y", "root fwd.z", "root height"};
+    // Block 2: root attitude in the heading frame and root height.
+    out.names.insert(out.names.end(), {"root up.x", "root up.y", "root up.z", "root fwd.x", "root fwd.y", "root fwd.z", "root height"});
+    auto attitude = out.values.middleCols(angleColumns, attitudeColumns);
     std::vector<glm::dmat3> inverseHeading(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         inverseHeading[size_t(i)] = headingInverse(poses.rootRotations[size_t(i)]);
         const glm::dmat3 local = inverseHeading[size_t(i)] * poses.rootRotations[size_t(i)];
         const glm::dvec3 up = local * glm::dvec3(0, 1, 0);
         const glm::dvec3 fwd = local * glm::dvec3(0, 0, 1);
-        attitude.values.row(i) << up.x, up.y, up.z, fwd.x, fwd.y, fwd.z, poses.positions[size_t(i) * size_t(joints)].y;
+        attitude.row(i) << up.x, up.y, up.z, fwd.x, fwd.y, fwd.z, poses.positions[size_t(i) * size_t(joints)].y;
     }
 
-    // Central differences at the working rate; one-sided at the ends.
-    Block velocity;
-    velocity.values.resize(n, Eigen::Index(3 * (joints - 1) + 4));
+    // Block 3: velocities in the heading frame, central differences at the working rate
+    // (one-sided at the ends).
+    auto velocity = out.values.rightCols(velocityColumns);
     for (int j = 1; j < joints; ++j)
         for (const char* axis : {"x", "y", "z"})
-            velocity.names.push_back("vel " + skeleton.bones[size_t(j)].name + "." + axis);
-    velocity.names.insert(velocity.names.end(), {"root vel.x", "root vel.y", "root vel.z", "yaw rate"});
+            out.names.push_back("vel " + skeleton.bones[size_t(j)].name + "." + axis);
+    out.names.insert(out.names.end(), {"root vel.x", "root vel.y", "root vel.z", "yaw rate"});
     auto relative = [&](int i, int j) {
         const glm::dvec3* p = poses.positions.data() + size_t(i) * size_t(joints);
         return inverseHeading[size_t(i)] * (p[j] - p[0]);
@@ -180,31 +193,33 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
         const double dt = b > a ? double(b - a) / fps : 1.0;
         for (int j = 1; j < joints; ++j) {
             const glm::dvec3 v = (relative(b, j) - relative(a, j)) / dt;
-            velocity.values.row(i).segment(3 * (j - 1), 3) << v.x, v.y, v.z;
+            velocity.row(i).segment(3 * (j - 1), 3) << v.x, v.y, v.z;
         }
         const glm::dvec3 rootDelta = poses.positions[size_t(b) * size_t(joints)] - poses.positions[size_t(a) * size_t(joints)];
         const glm::dvec3 rootVelocity = inverseHeading[size_t(i)] * rootDelta / dt;
         double dyaw = yawOf(poses.rootRotations[size_t(b)]) - yawOf(poses.rootRotations[size_t(a)]);
         dyaw = std::remainder(dyaw, 2.0 * std::numbers::pi);
-        velocity.values.row(i).tail(4) << rootVelocity.x, rootVelocity.y, rootVelocity.z, dyaw / dt;
+        velocity.row(i).tail(4) << rootVelocity.x, rootVelocity.y, rootVelocity.z, dyaw / dt;
     }
 
-    std::vector<Block> blocks{std::move(angles), std::move(attitude), std::move(velocity)};
-    for (Block& b : blocks)
-        normaliseBlock(b);
-    return concatenate(blocks, n);
+    std::vector<char> constant(std::size_t(out.values.cols()), 0);
+    normaliseBlock(out.values, 0, angleColumns, constant);
+    normaliseBlock(out.values, angleColumns, attitudeColumns, constant);
+    normaliseBlock(out.values, angleColumns + attitudeColumns, velocityColumns, constant);
+    dropConstantColumns(out, constant);
+    return out;
 }
 
 /// Mean and standard deviation of every column over a centred window (clipped at the ends),
 /// from prefix sums: O(n * d) whatever the window. Column by column: the matrices are
-/// column-major, and one column's prefix sums fit in cache.
+/// column-major, and one column's prefix sums fit in cache. Means in the left half of the
+/// result, spreads in the right, each half normalised as one block.
 FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSeconds)
 {
     const Eigen::Index n = base.values.rows(), d = base.values.cols();
     const int half = std::max(1, int(std::lround(0.5 * windowSeconds * fps)));
-    Block mean, spread;
-    mean.values.resize(n, d);
-    spread.values.resize(n, d);
+    FeatureMatrix out;
+    out.values.resize(n, 2 * d);
     std::vector<double> sum(std::size_t(n) + 1, 0.0), sumSq(std::size_t(n) + 1, 0.0);
     for (Eigen::Index c = 0; c < d; ++c) {
         const double* x = base.values.col(c).data();
@@ -212,8 +227,8 @@ FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSecon
             sum[std::size_t(i) + 1] = sum[std::size_t(i)] + x[i];
             sumSq[std::size_t(i) + 1] = sumSq[std::size_t(i)] + x[i] * x[i];
         }
-        double* m = mean.values.col(c).data();
-        double* sd = spread.values.col(c).data();
+        double* m = out.values.col(c).data();
+        double* sd = out.values.col(d + c).data();
         for (Eigen::Index i = 0; i < n; ++i) {
             const std::size_t a = std::size_t(std::max<Eigen::Index>(0, i - half));
             const std::size_t b = std::size_t(std::min<Eigen::Index>(n, i + half + 1));
@@ -224,14 +239,16 @@ FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSecon
             sd[i] = std::sqrt(std::max(m2 - mi * mi, 0.0));
         }
     }
-    for (const std::string& name : base.names) {
-        mean.names.push_back("mean " + name);
-        spread.names.push_back("std " + name);
-    }
-    std::vector<Block> blocks{std::move(mean), std::move(spread)};
-    for (Block& b : blocks)
-        normaliseBlock(b);
-    return concatenate(blocks, int(n));
+    out.names.reserve(std::size_t(2 * d));
+    for (const std::string& name : base.names)
+        out.names.push_back("mean " + name);
+    for (const std::string& name : base.names)
+        out.names.push_back("std " + name);
+    std::vector<char> constant(std::size_t(2 * d), 0);
+    normaliseBlock(out.values, 0, d, constant);
+    normaliseBlock(out.values, d, d, constant);
+    dropConstantColumns(out, constant);
+    return out;
 }
 
 constexpr float kLanczosTolerance = 1e-5f;
