@@ -88,7 +88,9 @@ double yawOf(const glm::dmat3& rootRotation)
 struct PoseSamples {
     std::vector<glm::dvec3> positions; // rows x joints, metres
     std::vector<glm::dmat3> rootRotations;
+    std::vector<double> sines, cosines; // rows x channels: every rotation channel's, for the angle features
     int joints = 0;
+    int channels = 0;
 };
 
 PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const ProgressCallback& progress)
@@ -96,15 +98,21 @@ PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const Pr
     const ForwardKinematics fk(clip.skeleton);
     PoseSamples poses;
     poses.joints = int(clip.skeleton.bones.size());
+    poses.channels = fk.channelCount();
     poses.positions.resize(rows.size() * size_t(poses.joints));
     poses.rootRotations.resize(rows.size());
+    poses.sines.assign(rows.size() * size_t(poses.channels), 0.0);
+    poses.cosines.assign(rows.size() * size_t(poses.channels), 1.0);
     for (size_t i = 0; i < rows.size(); ++i) {
         if (i % 256 == 0)
             checkCancelled(progress, 0.5 * double(i) / double(rows.size()));
         const auto frame = clip.motion.frame(rows[i]);
-        fk.computeFrame(frame, clip.motion.anglesInDegrees,
+        const std::span<double> sines(poses.sines.data() + i * size_t(poses.channels), size_t(poses.channels));
+        const std::span<double> cosines(poses.cosines.data() + i * size_t(poses.channels), size_t(poses.channels));
+        fk.sinCos(frame, clip.motion.anglesInDegrees, sines, cosines);
+        fk.computeFrame(frame, sines, cosines,
                         std::span<glm::dvec3>(poses.positions.data() + i * size_t(poses.joints), size_t(poses.joints)));
-        poses.rootRotations[i] = fk.rootRotation(frame, clip.motion.anglesInDegrees);
+        poses.rootRotations[i] = fk.rootRotation(sines, cosines);
     }
     return poses;
 }
@@ -129,10 +137,8 @@ FeatureMatrix rootDistances(const Clip& clip, const std::vector<int>& rows, cons
 FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double fps, const ProgressCallback& progress)
 {
     const Skeleton& skeleton = clip.skeleton;
-    const Motion& motion = clip.motion;
     const int n = int(rows.size());
     const std::vector<int> offsets = skeleton.channelOffsets();
-    const double toRadians = motion.anglesInDegrees ? std::numbers::pi / 180.0 : 1.0;
 
     // Three blocks side by side in one matrix: angles | attitude | velocities.
     FeatureMatrix out;
@@ -155,13 +161,13 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
     const Eigen::Index velocityColumns = Eigen::Index(3 * (joints - 1) + 4);
     out.values.resize(n, angleColumns + attitudeColumns + velocityColumns);
 
-    // Block 1: sin/cos of every non-root rotation dof (wrap-free angle representation).
-    for (int i = 0; i < n; ++i) {
-        const auto frame = motion.frame(rows[size_t(i)]);
-        for (size_t c = 0; c < angleChannels.size(); ++c) {
-            const double a = frame[size_t(angleChannels[c])] * toRadians;
-            out.values(i, Eigen::Index(2 * c)) = std::sin(a);
-            out.values(i, Eigen::Index(2 * c + 1)) = std::cos(a);
+    // Block 1: sin/cos of every non-root rotation dof (wrap-free angle representation), as
+    // computed once for the kinematics.
+    for (size_t c = 0; c < angleChannels.size(); ++c) {
+        const size_t channel = size_t(angleChannels[c]);
+        for (int i = 0; i < n; ++i) {
+            out.values(i, Eigen::Index(2 * c)) = poses.sines[size_t(i) * size_t(poses.channels) + channel];
+            out.values(i, Eigen::Index(2 * c + 1)) = poses.cosines[size_t(i) * size_t(poses.channels) + channel];
         }
     }
 

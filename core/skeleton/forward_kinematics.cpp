@@ -78,9 +78,9 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
         data.lengthMetres = bone.length * m_metresPerUnit;
         for (Channel dof : bone.dofs) {
             switch (dof) {
-            case Channel::RX: data.rotationDofs.emplace_back(0, channel); break;
-            case Channel::RY: data.rotationDofs.emplace_back(1, channel); break;
-            case Channel::RZ: data.rotationDofs.emplace_back(2, channel); break;
+            case Channel::RX: data.rotationDofs.emplace_back(0, channel); m_rotationChannels.push_back(channel); break;
+            case Channel::RY: data.rotationDofs.emplace_back(1, channel); m_rotationChannels.push_back(channel); break;
+            case Channel::RZ: data.rotationDofs.emplace_back(2, channel); m_rotationChannels.push_back(channel); break;
             case Channel::TX: data.translationChannels[0] = channel; break;
             case Channel::TY: data.translationChannels[1] = channel; break;
             case Channel::TZ: data.translationChannels[2] = channel; break;
@@ -116,12 +116,37 @@ void ForwardKinematics::computeLocalRotations(std::span<const double> channels, 
         localRotations[i] = localRotation(m_bones[i], channels, toRadians);
 }
 
+void ForwardKinematics::sinCos(std::span<const double> channels, bool anglesInDegrees, std::span<double> sines,
+                               std::span<double> cosines) const
+{
+    checkChannels(channels);
+    if (sines.size() != channels.size() || cosines.size() != channels.size())
+        throw std::invalid_argument("ForwardKinematics: sine and cosine spans must hold one entry per channel");
+    const double toRadians = anglesInDegrees ? kDegrees : 1.0;
+    for (int index : m_rotationChannels) {
+        const double angle = channels[size_t(index)] * toRadians;
+        sines[size_t(index)] = std::sin(angle);
+        cosines[size_t(index)] = std::cos(angle);
+    }
+}
+
 void ForwardKinematics::computeFrame(std::span<const double> channels, bool anglesInDegrees,
                                      std::span<glm::dvec3> positions, std::span<glm::dmat3> rotations) const
 {
-    if (channels.size() != size_t(m_channelCount))
-        throw std::invalid_argument("ForwardKinematics: frame has " + std::to_string(channels.size())
-                                    + " channels, skeleton expects " + std::to_string(m_channelCount));
+    thread_local std::vector<double> sines, cosines;
+    sines.assign(channels.size(), 0.0);
+    cosines.assign(channels.size(), 1.0);
+    sinCos(channels, anglesInDegrees, sines, cosines);
+    computeFrame(channels, sines, cosines, positions, rotations);
+}
+
+void ForwardKinematics::computeFrame(std::span<const double> channels, std::span<const double> sines,
+                                     std::span<const double> cosines, std::span<glm::dvec3> positions,
+                                     std::span<glm::dmat3> rotations) const
+{
+    checkChannels(channels);
+    if (sines.size() != channels.size() || cosines.size() != channels.size())
+        throw std::invalid_argument("ForwardKinematics: sine and cosine spans must hold one entry per channel");
     if (positions.size() != m_bones.size() || (!rotations.empty() && rotations.size() != m_bones.size()))
         throw std::invalid_argument("ForwardKinematics: output spans must hold one entry per bone");
 
@@ -129,7 +154,6 @@ void ForwardKinematics::computeFrame(std::span<const double> channels, bool angl
     // H_b = H_p (C_p^-1 C_b) M_b, one constant product and M_b's elementary rotations applied
     // to two columns each, and end_b = end_p + H_b (C_b^-1 direction_b) length_b. About half the
     // flops of forming every L_b (86_01: 1,145 frames in ~0.9 instead of ~1.7 ms).
-    const double toRadians = anglesInDegrees ? kDegrees : 1.0;
     thread_local std::vector<glm::dmat3> scratch;
     scratch.resize(m_bones.size());
     std::span<glm::dmat3> inBoneAxes = scratch;
@@ -141,7 +165,7 @@ void ForwardKinematics::computeFrame(std::span<const double> channels, bool angl
             translation[axis] = channels[size_t(root.translationChannels[axis])];
     positions[0] = m_rootOffsetMetres + translation * m_metresPerUnit;
     inBoneAxes[0] = root.fromParentAxes;
-    applyMotion(root, channels, toRadians, inBoneAxes[0]);
+    applyMotion(root, sines, cosines, inBoneAxes[0]);
     if (root.lengthMetres > 0)
         positions[0] += inBoneAxes[0] * root.localDirection * root.lengthMetres;
 
@@ -149,7 +173,7 @@ void ForwardKinematics::computeFrame(std::span<const double> channels, bool angl
     for (size_t i = 1; i < m_bones.size(); ++i) {
         const BoneData& bone = m_bones[i];
         inBoneAxes[i] = inBoneAxes[size_t(bone.parent)] * bone.fromParentAxes;
-        applyMotion(bone, channels, toRadians, inBoneAxes[i]);
+        applyMotion(bone, sines, cosines, inBoneAxes[i]);
         double length = bone.lengthMetres;
         if (bone.lengthChannel >= 0)
             length += channels[size_t(bone.lengthChannel)] * m_metresPerUnit;
@@ -159,23 +183,30 @@ void ForwardKinematics::computeFrame(std::span<const double> channels, bool angl
         rotations[i] = inBoneAxes[i] * m_bones[i].cInverse;
 }
 
-glm::dmat3 ForwardKinematics::rootRotation(std::span<const double> channels, bool anglesInDegrees) const
+glm::dmat3 ForwardKinematics::rootRotation(std::span<const double> sines, std::span<const double> cosines) const
+{
+    if (sines.size() != size_t(m_channelCount) || cosines.size() != size_t(m_channelCount))
+        throw std::invalid_argument("ForwardKinematics: sine and cosine spans must hold one entry per channel");
+    glm::dmat3 x = m_bones[0].fromParentAxes;
+    applyMotion(m_bones[0], sines, cosines, x);
+    return x * m_bones[0].cInverse;
+}
+
+void ForwardKinematics::checkChannels(std::span<const double> channels) const
 {
     if (channels.size() != size_t(m_channelCount))
         throw std::invalid_argument("ForwardKinematics: frame has " + std::to_string(channels.size())
                                     + " channels, skeleton expects " + std::to_string(m_channelCount));
-    return localRotation(m_bones[0], channels, anglesInDegrees ? kDegrees : 1.0);
 }
 
-void ForwardKinematics::applyMotion(const BoneData& bone, std::span<const double> channels, double toRadians,
+void ForwardKinematics::applyMotion(const BoneData& bone, std::span<const double> sines, std::span<const double> cosines,
                                     glm::dmat3& x)
 {
     // X * M with M = R_last ... R_first: right-multiply by the last dof's rotation first. A
     // rotation about axis a mixes only the other two columns i, j (cyclic order after a).
     for (auto it = bone.rotationDofs.rbegin(); it != bone.rotationDofs.rend(); ++it) {
         const auto [axis, index] = *it;
-        const double angle = channels[size_t(index)] * toRadians;
-        const double c = std::cos(angle), s = std::sin(angle);
+        const double c = cosines[size_t(index)], s = sines[size_t(index)];
         const int i = (axis + 1) % 3, j = (axis + 2) % 3;
         const glm::dvec3 xi = x[i], xj = x[j];
         x[i] = c * xi + s * xj;

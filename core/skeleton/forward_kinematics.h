@@ -46,8 +46,19 @@ public:
     void computeFrame(std::span<const double> channels, bool anglesInDegrees, std::span<glm::dvec3> positions,
                       std::span<glm::dmat3> rotations = {}) const;
 
-    /// The root's world rotation G_0 for one frame (what computeFrame's rotations[0] holds).
-    glm::dmat3 rootRotation(std::span<const double> channels, bool anglesInDegrees) const;
+    /// Sine and cosine of each rotation channel of one frame (the angles in radians), written at
+    /// the channel's index; other entries are left as they are. With the overload of
+    /// computeFrame below, callers that also need these (the joint-angle features) compute
+    /// them once. Sizes must match channelCount(): std::invalid_argument otherwise.
+    void sinCos(std::span<const double> channels, bool anglesInDegrees, std::span<double> sines,
+                std::span<double> cosines) const;
+
+    /// computeFrame from the frame's sinCos() (non-rotation channels are read from `channels`).
+    void computeFrame(std::span<const double> channels, std::span<const double> sines, std::span<const double> cosines,
+                      std::span<glm::dvec3> positions, std::span<glm::dmat3> rotations = {}) const;
+
+    /// The root's world rotation G_0 from a frame's sinCos() (what computeFrame's rotations[0] holds).
+    glm::dmat3 rootRotation(std::span<const double> sines, std::span<const double> cosines) const;
 
     /// Each bone's local rotation L_b = C_b * M_b * C_b^-1 for one frame (L_0 = G_root).
     /// This is the rotation a BVH joint at the start of bone b carries.
@@ -82,9 +93,12 @@ private:
 
     glm::dmat3 localRotation(const BoneData& bone, std::span<const double> channels, double toRadians) const;
     /// x = x * M_b (the bone's motion rotation), column by column.
-    static void applyMotion(const BoneData& bone, std::span<const double> channels, double toRadians, glm::dmat3& x);
+    static void applyMotion(const BoneData& bone, std::span<const double> sines, std::span<const double> cosines,
+                            glm::dmat3& x);
+    void checkChannels(std::span<const double> channels) const;
 
     std::vector<BoneData> m_bones;
+    std::vector<int> m_rotationChannels; ///< every bone's rotation channels, in channel order
     glm::dvec3 m_rootOffsetMetres{0.0};
     double m_metresPerUnit = 1.0;
     int m_channelCount = 0;

@@ -263,5 +263,35 @@ TEST_F(CmuForwardKinematics, AgreesWithAnIndependentEigenComputation)
     }
 }
 
+TEST_F(CmuForwardKinematics, SharedSinesAndCosinesGiveTheSamePose)
+{
+    // The joint-angle features compute sinCos() once and hand it to computeFrame: the pose, the
+    // world rotations and rootRotation() must be those of the plain call.
+    const ForwardKinematics fk(m_skeleton);
+    const size_t bones = m_skeleton.bones.size(), channels = size_t(fk.channelCount());
+    std::vector<glm::dvec3> plain(bones), shared(bones);
+    std::vector<glm::dmat3> plainRotations(bones), sharedRotations(bones);
+    std::vector<double> sines(channels, 0.0), cosines(channels, 1.0);
+    for (int frame : {0, 777, m_motion.frameCount() - 1}) {
+        fk.computeFrame(m_motion.frame(frame), m_motion.anglesInDegrees, plain, plainRotations);
+        fk.sinCos(m_motion.frame(frame), m_motion.anglesInDegrees, sines, cosines);
+        fk.computeFrame(m_motion.frame(frame), sines, cosines, shared, sharedRotations);
+        for (size_t b = 0; b < bones; ++b) {
+            EXPECT_EQ(plain[b], shared[b]) << "frame " << frame << " bone " << b;
+            EXPECT_EQ(plainRotations[b], sharedRotations[b]) << "frame " << frame << " bone " << b;
+        }
+        EXPECT_EQ(fk.rootRotation(sines, cosines), plainRotations[0]);
+        // The rotation is a rotation: orthonormal.
+        const glm::dmat3 r = plainRotations[size_t(m_skeleton.findBone("lhumerus"))];
+        const glm::dmat3 identity = glm::transpose(r) * r;
+        for (int c = 0; c < 3; ++c)
+            for (int row = 0; row < 3; ++row)
+                EXPECT_NEAR(identity[c][row], c == row ? 1.0 : 0.0, 1e-12);
+    }
+    std::vector<double> tooShort(channels - 1);
+    EXPECT_THROW(fk.sinCos(m_motion.frame(0), true, tooShort, cosines), std::invalid_argument);
+    EXPECT_THROW(fk.computeFrame(m_motion.frame(0), tooShort, cosines, shared), std::invalid_argument);
+}
+
 } // namespace
 } // namespace motioncuts
