@@ -6,6 +6,7 @@
 #include "tests/support/shared_data.h"
 
 #include <Eigen/Geometry>
+#include <glm/matrix.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
