@@ -133,9 +133,10 @@ void ForwardKinematics::sinCos(std::span<const double> channels, bool anglesInDe
 void ForwardKinematics::computeFrame(std::span<const double> channels, bool anglesInDegrees,
                                      std::span<glm::dvec3> positions, std::span<glm::dmat3> rotations) const
 {
+    // Only the rotation channels' entries are written and read.
     thread_local std::vector<double> sines, cosines;
-    sines.assign(channels.size(), 0.0);
-    cosines.assign(channels.size(), 1.0);
+    sines.resize(channels.size());
+    cosines.resize(channels.size());
     sinCos(channels, anglesInDegrees, sines, cosines);
     computeFrame(channels, sines, cosines, positions, rotations);
 }
