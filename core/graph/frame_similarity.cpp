@@ -70,18 +70,16 @@ void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, std::optiona
     }
 }
 
-// Median of the squared distances ||f_i - f_j||^2 over 1 <= j - i <= m (the off-diagonal band
-// entries), from at most ~200,000 evenly spread samples: every step-th band entry in row order.
-// Computed directly (in double, from the features transposed so that a frame is contiguous)
-// before the band itself, so that the band can be filled with w in one pass.
-double medianSquaredDistance(const Eigen::MatrixXd& x, int m)
+constexpr std::size_t kMedianSamples = 200000;
+constexpr std::size_t kCachedBandBytes = std::size_t(8) << 20;
+
+// Calls sample(i, o) for every step-th entry (i, i + o), 1 <= o <= min(m, n - 1 - i), of the
+// band in row order, step chosen for at most ~kMedianSamples samples.
+template <typename Sample>
+void forEachMedianSample(int n, int m, Sample&& sample)
 {
-    const int n = int(x.rows());
     const std::size_t total = std::size_t(n) * std::size_t(m); // upper bound, includes padding
-    const std::size_t step = std::max<std::size_t>(1, total / 200000);
-    std::vector<float> samples;
-    samples.reserve(total / step + 1);
-    const Eigen::MatrixXd frames = x.transpose();
+    const std::size_t step = std::max<std::size_t>(1, total / kMedianSamples);
     // Counting down instead of counter % step: a 64-bit division per entry was a fifth of
     // FrameSimilarity::compute when the samples were read from the band.
     std::size_t untilNext = 0;
@@ -89,9 +87,13 @@ double medianSquaredDistance(const Eigen::MatrixXd& x, int m)
         const int last = std::min(m, n - 1 - i);
         std::size_t o = 1 + untilNext;
         for (; o <= std::size_t(last); o += step)
-            samples.push_back(float((frames.col(i) - frames.col(i + int(o))).squaredNorm()));
+            sample(i, int(o));
         untilNext = o - 1 - std::size_t(std::max(last, 0));
     }
+}
+
+double medianOf(std::vector<float>& samples)
+{
     if (samples.empty())
         return 0.0;
     const auto mid = samples.begin() + std::ptrdiff_t(samples.size() / 2);
@@ -106,6 +108,30 @@ double medianSquaredDistance(const Eigen::MatrixXd& x, int m)
         median = count ? sum / count : 0.0;
     }
     return median;
+}
+
+// Median of the squared distances ||f_i - f_j||^2 over 1 <= j - i <= m (the off-diagonal band
+// entries), from at most ~kMedianSamples evenly spread samples. Computed directly (in double,
+// from the features transposed so that a frame is contiguous) before the band itself, so that
+// a large band can be filled with w in one pass.
+double medianSquaredDistance(const Eigen::MatrixXd& x, int m)
+{
+    std::vector<float> samples;
+    samples.reserve(std::min<std::size_t>(kMedianSamples + std::size_t(x.rows()), std::size_t(x.rows()) * std::size_t(m) + 1));
+    const Eigen::MatrixXd frames = x.transpose();
+    forEachMedianSample(int(x.rows()), m, [&](int i, int o) {
+        samples.push_back(float((frames.col(i) - frames.col(i + o)).squaredNorm()));
+    });
+    return medianOf(samples);
+}
+
+// The same median from a band already holding the squared distances.
+double medianOfBandSamples(const BandedMatrix& band)
+{
+    std::vector<float> samples;
+    samples.reserve(kMedianSamples + std::size_t(band.size()));
+    forEachMedianSample(band.size(), band.bandwidth(), [&](int i, int o) { samples.push_back(band.upperRow(i)[o]); });
+    return medianOf(samples);
 }
 
 } // namespace
@@ -142,19 +168,36 @@ FrameSimilarity FrameSimilarity::compute(const Eigen::MatrixXd& features, int ma
     const int m = band.bandwidth();
     checkProgress(progress, 0.0);
 
+    // A band that fits in cache is filled with squared distances first and the median read from
+    // its entries (the same sample positions): no separate distance computations for the
+    // samples, and the exp pass stays in cache (86_01 at 30 fps: w ~0.4 ms less). A larger band
+    // takes the median first so that w goes straight into it in one pass. The local kernel
+    // needs every distance before any w.
+    const bool local = params.kernel == FrameSimilarityParams::Kernel::Local;
+    const bool distancesFirst = local || band.memoryBytes() <= kCachedBandBytes;
+    if (distancesFirst)
+        squaredDistances(features, band, std::nullopt, progress);
     double h = 1.0;
     if (params.bandwidth) {
         h = *params.bandwidth;
     } else {
-        const double median = medianSquaredDistance(features, m);
+        const double median = distancesFirst ? medianOfBandSamples(band) : medianSquaredDistance(features, m);
         // All frames identical: any h gives w = 1; keep 1 to stay finite.
         h = median > 0.0 ? std::sqrt(median) * params.bandwidthScale : 1.0;
     }
     result.bandwidth = h;
-    const bool local = params.kernel == FrameSimilarityParams::Kernel::Local;
     const double globalFactor = -1.0 / (2.0 * h * h);
-    // The local kernel needs every distance (its scales) before any w: distances first.
-    squaredDistances(features, band, local ? std::nullopt : std::optional<float>(float(globalFactor)), progress);
+    if (!distancesFirst) {
+        squaredDistances(features, band, float(globalFactor), progress);
+    } else if (!local) {
+        for (int i = 0; i < n; ++i) {
+            const int last = std::min(m, n - 1 - i);
+            if (last < 1)
+                continue;
+            auto entries = Eigen::Map<Eigen::ArrayXf>(band.upperRow(i) + 1, last);
+            entries = (entries * float(globalFactor)).exp();
+        }
+    }
 
     if (params.kernel == FrameSimilarityParams::Kernel::Local) {
         result.localScales.assign(std::size_t(n), h);
