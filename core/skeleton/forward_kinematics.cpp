@@ -154,7 +154,7 @@ void ForwardKinematics::computeFrame(std::span<const double> channels, std::span
     // In the bones' own axes: with H_b = G_b C_b, G_b = G_p C_b M_b C_b^-1 becomes
     // H_b = H_p (C_p^-1 C_b) M_b, one constant product and M_b's elementary rotations applied
     // to two columns each, and end_b = end_p + H_b (C_b^-1 direction_b) length_b. About half the
-    // flops of forming every L_b (86_01: 1,145 frames in ~0.9 instead of ~1.7 ms).
+    // flops of forming every L_b (86_01, all 4,579 frames: 4.1 instead of 6.8 ms).
     thread_local std::vector<glm::dmat3> scratch;
     scratch.resize(m_bones.size());
     std::span<glm::dmat3> inBoneAxes = scratch;
