@@ -71,12 +71,15 @@ MemoryEstimate estimateMemory(int workingFrames, int featureColumns, FeatureSet 
     e.featureColumns = featureColumns;
     const Bytes n = Bytes(workingFrames), cols = Bytes(featureColumns), b = Bytes(e.band);
 
-    // Extraction: the blocks, their standardised copies, the concatenation and the centred
-    // copy of the dimension reduction live at once (the windowed set holds the joint-angle
-    // matrix, two prefix-sum tables and the mean/spread blocks: about nine copies).
+    // Extraction, an upper bound: the windowed set holds the joint-angle matrix, its mean and
+    // spread halves and the float centred copy of the dimension reduction (about five copies;
+    // nine are counted, from when the blocks were copied and concatenated).
     const Bytes copies = set == FeatureSet::Windowed ? 9 : isReduced(set) ? 4 : 2;
-    // Poses (joint positions, root rotation and its heading inverse) while the blocks are built.
-    const Bytes poses = set == FeatureSet::Quaternions ? 0 : n * (Bytes(joints) * 3 * kDouble + 18 * kDouble);
+    // Poses (joint positions, root rotation and its heading inverse, the sines and cosines of
+    // every channel, at most 3 per joint plus the root's 3) while the blocks are built.
+    const Bytes poses = set == FeatureSet::Quaternions
+        ? 0
+        : n * (Bytes(joints) * 3 * kDouble + 18 * kDouble + 2 * (3 * Bytes(joints) + 3) * kDouble);
     e.featureBytes = copies * n * cols * kDouble + poses;
     const Bytes keptColumns = isReduced(set) ? std::min<Bytes>(cols, kReducedColumns) : cols;
     e.featureKeptBytes = n * keptColumns * kDouble + n * sizeof(int);
