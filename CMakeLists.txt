@@ -23,10 +23,10 @@ find_package(glm REQUIRED)
 # The hot loops are float GEMMs (covariance, w, projection) and Lanczos products: the
 # machine's full vector width (AVX2/AVX-512 over x86-64's SSE2) is 1.5x on a whole `segment`
 # run (86_01 at 30 fps, README). Results agree to float rounding, not bit for bit.
-# GCC 12 warns inside its own AVX-512 headers (bug 105593, '__Y' may be used uninitialized);
-# the generic dev build keeps that warning for our code.
+# GCC 12 warns inside its own AVX-512 headers (bug 105593, '__Y' is / may be used
+# uninitialized); the portable dev build keeps those warnings for our code.
 if(MOTIONCUTS_NATIVE_ARCH)
-  add_compile_options(-march=native -Wno-maybe-uninitialized)
+  add_compile_options(-march=native -Wno-uninitialized -Wno-maybe-uninitialized)
 endif()
 
 # Warnings are a per-target property, applied through this interface target.
