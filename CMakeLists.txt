@@ -33,6 +33,11 @@ endif()
 add_library(motioncuts_warnings INTERFACE)
 target_compile_options(motioncuts_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
     $<$<BOOL:${MOTIONCUTS_WARNINGS_AS_ERRORS}>:-Werror>)
+# GCC 12 at -O3 flags "literal" + std::string&& as an overlapping memcpy (bug 105651);
+# RelWithDebInfo (dev, -O2) keeps -Wrestrict.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(motioncuts_warnings INTERFACE $<$<CONFIG:Release>:-Wno-restrict>)
+endif()
 add_library(motioncuts::warnings ALIAS motioncuts_warnings)
 
 add_subdirectory(core)
