@@ -235,7 +235,7 @@ FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSecon
         }
         double* m = out.values.col(c).data();
         double* sd = out.values.col(d + c).data();
-        for (Eigen::Index i = 0; i < n; ++i) {
+        const auto clipped = [&](Eigen::Index i) {
             const std::size_t a = std::size_t(std::max<Eigen::Index>(0, i - half));
             const std::size_t b = std::size_t(std::min<Eigen::Index>(n, i + half + 1));
             const double count = double(b - a);
@@ -243,7 +243,25 @@ FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSecon
             const double m2 = (sumSq[b] - sumSq[a]) / count;
             m[i] = mi;
             sd[i] = std::sqrt(std::max(m2 - mi * mi, 0.0));
+        };
+        // Frames whose window is whole, [half, n - half), as array expressions: vectorised, with
+        // the same IEEE divisions and square roots as `clipped` (whose std::sqrt, errno-setting,
+        // GCC does not vectorise: this loop was ~0.75 ms of the 30 fps `segment` process). The
+        // clipped ends one by one.
+        const Eigen::Index first = std::min<Eigen::Index>(half, n), end = std::max(first, n - half);
+        for (Eigen::Index i = 0; i < first; ++i)
+            clipped(i);
+        if (end > first) {
+            const Eigen::Index len = end - first;
+            using Segment = Eigen::Map<const Eigen::ArrayXd>;
+            const double count = double(2 * half + 1);
+            const auto mi = (Segment(sum.data() + first + half + 1, len) - Segment(sum.data() + first - half, len)) / count;
+            const auto m2 = (Segment(sumSq.data() + first + half + 1, len) - Segment(sumSq.data() + first - half, len)) / count;
+            Eigen::Map<Eigen::ArrayXd>(m + first, len) = mi;
+            Eigen::Map<Eigen::ArrayXd>(sd + first, len) = (m2 - mi * mi).max(0.0).sqrt();
         }
+        for (Eigen::Index i = end; i < n; ++i)
+            clipped(i);
     }
     out.names.reserve(std::size_t(2 * d));
     for (const std::string& name : base.names)

@@ -4,6 +4,8 @@
 // (Lanczos for many columns, dense for few).
 #include "core/features/feature_extractor.h"
 
+#include "core/io/demo_clip.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -207,6 +209,102 @@ TEST(FeatureExtractorReduceDimension, ProjectionIsDeterministic)
     FeatureExtractor::reduceDimension(a, 0.99, 48);
     FeatureExtractor::reduceDimension(b, 0.99, 48);
     EXPECT_EQ(a.values, b.values);
+}
+
+/// Brute-force windowed features of `base`: mean and population spread of each column over
+/// the frames within `half` of each frame (clipped at the ends), each half z-scored and scaled
+/// to unit total variance, constant columns dropped; names "mean x" then "std x".
+FeatureMatrix bruteForceWindowed(const FeatureMatrix& base, int half)
+{
+    const Eigen::Index n = base.values.rows(), d = base.values.cols();
+    Eigen::MatrixXd raw(n, 2 * d);
+    for (Eigen::Index c = 0; c < d; ++c)
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const Eigen::Index a = std::max<Eigen::Index>(0, i - half), b = std::min<Eigen::Index>(n - 1, i + half);
+            const auto window = base.values.col(c).segment(a, b - a + 1).array();
+            const double mean = window.mean();
+            raw(i, c) = mean;
+            raw(i, d + c) = std::sqrt((window - mean).square().mean());
+        }
+    FeatureMatrix out;
+    for (int block = 0; block < 2; ++block) {
+        std::vector<Eigen::VectorXd> kept;
+        for (Eigen::Index c = 0; c < d; ++c) {
+            Eigen::VectorXd column = raw.col(block * d + c);
+            column.array() -= column.mean();
+            const double sd = std::sqrt(column.squaredNorm() / double(n));
+            if (sd > 1e-9) {
+                kept.push_back(column / sd);
+                out.names.push_back((block == 0 ? "mean " : "std ") + base.names[std::size_t(c)]);
+            }
+        }
+        const Eigen::Index at = out.values.cols();
+        out.values.conservativeResize(n, at + Eigen::Index(kept.size()));
+        for (std::size_t k = 0; k < kept.size(); ++k)
+            out.values.col(at + Eigen::Index(k)) = kept[k] / std::sqrt(double(kept.size()));
+    }
+    return out;
+}
+
+TEST(FeatureExtractorWindowed, EqualsABruteForceWindowOnTheDemoClip)
+{
+    const Clip clip = makeDemoClip();
+    for (double fps : {30.0, 120.0}) {
+        FeatureOptions options;
+        options.workingFps = fps;
+        options.windowSeconds = 2.0;
+        const FeatureMatrix base = FeatureExtractor::extract(clip, FeatureSet::JointAngles, options);
+        const FeatureMatrix windowed = FeatureExtractor::extract(clip, FeatureSet::Windowed, options);
+        const FeatureMatrix reference = bruteForceWindowed(base, int(std::lround(0.5 * 2.0 * fps)));
+        SCOPED_TRACE(fps);
+        ASSERT_EQ(windowed.values.rows(), base.values.rows());
+        ASSERT_EQ(windowed.values.cols(), reference.values.cols());
+        EXPECT_EQ(windowed.names, reference.names);
+        // Prefix sums against direct sums: rounding only.
+        EXPECT_LT((windowed.values - reference.values).cwiseAbs().maxCoeff(), 1e-8);
+        EXPECT_EQ(windowed.sourceRows, base.sourceRows);
+    }
+}
+
+TEST(FeatureExtractorWindowed, ClipShorterThanTheWindowHasOnlyClippedWindows)
+{
+    // 200 frames at 120 fps, window 2 s (half 120 frames): no frame has a whole window, yet
+    // the windows differ (a clip under half the window would give constant, dropped columns).
+    Clip clip = makeDemoClip();
+    const int keep = 200;
+    clip.motion.values.resize(std::size_t(keep) * std::size_t(clip.motion.channelCount));
+    FeatureOptions options;
+    options.workingFps = 120.0;
+    options.windowSeconds = 2.0;
+    const FeatureMatrix base = FeatureExtractor::extract(clip, FeatureSet::JointAngles, options);
+    const FeatureMatrix windowed = FeatureExtractor::extract(clip, FeatureSet::Windowed, options);
+    const FeatureMatrix reference = bruteForceWindowed(base, 120);
+    ASSERT_EQ(windowed.values.rows(), keep);
+    ASSERT_EQ(windowed.values.cols(), reference.values.cols());
+    ASSERT_GT(windowed.values.cols(), 100);
+    EXPECT_LT((windowed.values - reference.values).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(FeatureExtractorJointAngles, EachBlockHasUnitTotalVarianceAndNoConstantColumn)
+{
+    const Clip clip = makeDemoClip();
+    const FeatureMatrix f = FeatureExtractor::extract(clip, FeatureSet::JointAngles);
+    ASSERT_EQ(f.names.size(), std::size_t(f.values.cols()));
+    double angles = 0.0, attitude = 0.0, velocity = 0.0;
+    const double n = double(f.values.rows());
+    for (Eigen::Index c = 0; c < f.values.cols(); ++c) {
+        const auto column = f.values.col(c).array();
+        EXPECT_NEAR(column.mean(), 0.0, 1e-9) << f.names[std::size_t(c)]; // mean removal rounding, scaled by 1 / spread
+        const double variance = (column - column.mean()).square().sum() / n;
+        EXPECT_GT(variance, 0.0) << f.names[std::size_t(c)] << " is constant but was kept";
+        const std::string& name = f.names[std::size_t(c)];
+        (name.rfind("sin ", 0) == 0 || name.rfind("cos ", 0) == 0 ? angles
+         : name.rfind("root up", 0) == 0 || name.rfind("root fwd", 0) == 0 || name == "root height" ? attitude
+                                                                                                   : velocity) += variance;
+    }
+    EXPECT_NEAR(angles, 1.0, 1e-9);
+    EXPECT_NEAR(attitude, 1.0, 1e-9);
+    EXPECT_NEAR(velocity, 1.0, 1e-9);
 }
 
 } // namespace
