@@ -14,7 +14,7 @@ BandedMatrix::BandedMatrix(int size, int bandwidth)
     if (size < 0 || bandwidth < 0)
         throw std::invalid_argument("BandedMatrix: negative size " + std::to_string(size) + " or bandwidth "
                                     + std::to_string(bandwidth));
-    m_values.assign(std::size_t(m_size) * std::size_t(stride()), 0.0f);
+    m_values.resize(std::size_t(m_size) * std::size_t(stride())); // zeros from calloc
 }
 
 void BandedMatrix::multiply(const double* x, double* y) const

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
+#include "core/graph/zeroed_aligned_allocator.h"
 
 #include <cstddef>
 #include <vector>
@@ -39,11 +39,9 @@ public:
 private:
     int m_size = 0;
     int m_bandwidth = 0;
-    // Aligned to the SIMD packet (Eigen's allocator): vectorised loops over a row peel their
-    // unaligned head by the row's address, so each row must sit at the same offset in every
-    // allocation, or a rebuilt W differs from a cached one in the last bits (AVX-512 builds:
-    // malloc's 16-byte alignment is not the 64-byte packet's).
-    std::vector<float, Eigen::aligned_allocator<float>> m_values;
+    // Zero from calloc, not written twice, and 64-byte aligned so that each row sits at the
+    // same offset in every allocation (see ZeroedAlignedAllocator).
+    std::vector<float, ZeroedAlignedAllocator<float>> m_values;
 };
 
 } // namespace motioncuts

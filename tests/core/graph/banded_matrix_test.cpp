@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// BandedMatrix storage: zero on construction even where the allocator reuses freed memory,
+// 64-byte aligned (reproducible SIMD peeling), copies are deep.
+#include "core/graph/banded_matrix.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <stdexcept>
+
+namespace motioncuts {
+namespace {
+
+TEST(BandedMatrix, StartsAtZeroEvenInReusedMemory)
+{
+    for (int round = 0; round < 4; ++round) {
+        // Small (heap, reused after free) and large (mmap) blocks alike.
+        for (const auto& [n, band] : {std::pair{100, 20}, std::pair{3000, 1200}}) {
+            {
+                BandedMatrix dirty(n, band);
+                for (int i = 0; i < n; ++i)
+                    for (int o = 0; o <= band; ++o)
+                        dirty.upperRow(i)[o] = 7.5f;
+            }
+            const BandedMatrix fresh(n, band);
+            double sum = 0.0;
+            for (int i = 0; i < n; ++i)
+                for (int o = 0; o <= band; ++o)
+                    sum += fresh.upperRow(i)[o];
+            EXPECT_EQ(sum, 0.0) << n << " x " << band << ", round " << round;
+        }
+    }
+}
+
+TEST(BandedMatrix, RowsAreAlignedToTheWidestSimdPacket)
+{
+    for (int n : {1, 17, 1145}) {
+        const BandedMatrix m(n, 64);
+        EXPECT_EQ(reinterpret_cast<std::uintptr_t>(m.upperRow(0)) % 64, 0u) << n;
+    }
+}
+
+TEST(BandedMatrix, CopiesAreDeepAndEntriesSymmetric)
+{
+    BandedMatrix a(5, 2);
+    a.upperRow(1)[2] = 3.0f; // (1, 3)
+    BandedMatrix b = a;
+    b.upperRow(1)[2] = 4.0f;
+    EXPECT_EQ(a(1, 3), 3.0f);
+    EXPECT_EQ(a(3, 1), 3.0f);
+    EXPECT_EQ(b(1, 3), 4.0f);
+    EXPECT_EQ(a(0, 4), 0.0f) << "outside the band";
+    EXPECT_EQ(a.bandwidth(), 2);
+    EXPECT_EQ(BandedMatrix(3, 10).bandwidth(), 2) << "clipped to N - 1";
+    EXPECT_THROW(BandedMatrix(-1, 2), std::invalid_argument);
+}
+
+} // namespace
+} // namespace motioncuts
