@@ -88,12 +88,15 @@ double yawOf(const glm::dmat3& rootRotation)
 struct PoseSamples {
     std::vector<glm::dvec3> positions; // rows x joints, metres
     std::vector<glm::dmat3> rootRotations;
-    std::vector<double> sines, cosines; // rows x channels: every rotation channel's, for the angle features
+    std::vector<double> sines, cosines; // rows x channels (or one row): every rotation channel's
     int joints = 0;
     int channels = 0;
 };
 
-PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const ProgressCallback& progress)
+/// Joint positions and root rotations at `rows`; with `keepSinCos` also every frame's channel
+/// sines and cosines (the joint-angle features reuse them), otherwise one frame's scratch.
+PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const ProgressCallback& progress,
+                        bool keepSinCos)
 {
     const ForwardKinematics fk(clip.skeleton);
     PoseSamples poses;
@@ -101,14 +104,16 @@ PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const Pr
     poses.channels = fk.channelCount();
     poses.positions.resize(rows.size() * size_t(poses.joints));
     poses.rootRotations.resize(rows.size());
-    poses.sines.assign(rows.size() * size_t(poses.channels), 0.0);
-    poses.cosines.assign(rows.size() * size_t(poses.channels), 1.0);
+    const size_t tableRows = keepSinCos ? rows.size() : 1;
+    poses.sines.assign(tableRows * size_t(poses.channels), 0.0);
+    poses.cosines.assign(tableRows * size_t(poses.channels), 1.0);
     for (size_t i = 0; i < rows.size(); ++i) {
         if (i % 256 == 0)
             checkCancelled(progress, 0.5 * double(i) / double(rows.size()));
         const auto frame = clip.motion.frame(rows[i]);
-        const std::span<double> sines(poses.sines.data() + i * size_t(poses.channels), size_t(poses.channels));
-        const std::span<double> cosines(poses.cosines.data() + i * size_t(poses.channels), size_t(poses.channels));
+        const size_t at = keepSinCos ? i * size_t(poses.channels) : 0;
+        const std::span<double> sines(poses.sines.data() + at, size_t(poses.channels));
+        const std::span<double> cosines(poses.cosines.data() + at, size_t(poses.channels));
         fk.sinCos(frame, clip.motion.anglesInDegrees, sines, cosines);
         fk.computeFrame(frame, sines, cosines,
                         std::span<glm::dvec3>(poses.positions.data() + i * size_t(poses.joints), size_t(poses.joints)));
@@ -119,7 +124,7 @@ PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const Pr
 
 FeatureMatrix rootDistances(const Clip& clip, const std::vector<int>& rows, const ProgressCallback& progress)
 {
-    const PoseSamples poses = samplePoses(clip, rows, progress);
+    const PoseSamples poses = samplePoses(clip, rows, progress, false);
     const int n = int(rows.size());
     const int joints = poses.joints;
     FeatureMatrix f;
@@ -155,7 +160,7 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
         }
     }
     const Eigen::Index angleColumns = Eigen::Index(2 * angleChannels.size());
-    const PoseSamples poses = samplePoses(clip, rows, progress);
+    const PoseSamples poses = samplePoses(clip, rows, progress, true);
     const int joints = poses.joints;
     constexpr Eigen::Index attitudeColumns = 7;
     const Eigen::Index velocityColumns = Eigen::Index(3 * (joints - 1) + 4);
@@ -255,9 +260,9 @@ FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSecon
             const Eigen::Index len = end - first;
             using Segment = Eigen::Map<const Eigen::ArrayXd>;
             const double count = double(2 * half + 1);
-            const auto mi = (Segment(sum.data() + first + half + 1, len) - Segment(sum.data() + first - half, len)) / count;
+            Eigen::Map<Eigen::ArrayXd> mi(m + first, len);
+            mi = (Segment(sum.data() + first + half + 1, len) - Segment(sum.data() + first - half, len)) / count;
             const auto m2 = (Segment(sumSq.data() + first + half + 1, len) - Segment(sumSq.data() + first - half, len)) / count;
-            Eigen::Map<Eigen::ArrayXd>(m + first, len) = mi;
             Eigen::Map<Eigen::ArrayXd>(sd + first, len) = (m2 - mi * mi).max(0.0).sqrt();
         }
         for (Eigen::Index i = end; i < n; ++i)

@@ -17,6 +17,13 @@ void checkProgress(const ProgressCallback& progress, double fraction)
         throw OperationCancelled{};
 }
 
+// Squared distances d2 -> w = exp(factor * d2), factor = -1 / 2h^2, in place: Eigen's
+// vectorised float exp (a few ulps).
+void toGaussian(Eigen::Map<Eigen::ArrayXf>& entries, float factor)
+{
+    entries = (entries * factor).exp();
+}
+
 // Fills the upper band of `band` with squared distances ||f_i - f_j||^2 using
 // ||a-b||^2 = |a|^2 + |b|^2 - 2 a.b, one GEMM per block of rows.
 //
@@ -63,8 +70,8 @@ void squaredDistances(const Eigen::MatrixXd& x, BandedMatrix& band, std::optiona
             auto entries = Eigen::Map<Eigen::ArrayXf>(band.upperRow(i) + 1, last);
             entries = (norms.segment(r + 1, last).array() + norms[r] - 2.0f * gram.col(r).segment(r + 1, last).array())
                           .cwiseMax(0.0f);
-            if (gaussianFactor) // Eigen's vectorised float exp (a few ulps)
-                entries = (entries * *gaussianFactor).exp();
+            if (gaussianFactor)
+                toGaussian(entries, *gaussianFactor);
         }
         checkProgress(progress, 0.8 * double(r0 + rows) / double(n));
     }
@@ -195,7 +202,7 @@ FrameSimilarity FrameSimilarity::compute(const Eigen::MatrixXd& features, int ma
             if (last < 1)
                 continue;
             auto entries = Eigen::Map<Eigen::ArrayXf>(band.upperRow(i) + 1, last);
-            entries = (entries * float(globalFactor)).exp();
+            toGaussian(entries, float(globalFactor));
         }
     }
 
