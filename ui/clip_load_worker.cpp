@@ -20,11 +20,18 @@ struct LoadOutcome {
     QString details;
 };
 
+ClipLoadOptions clipOptions(const QString& asfPath)
+{
+    ClipLoadOptions options;
+    options.skeletonPath = asfPath.toStdString();
+    return options;
+}
+
 LoadOutcome readClip(const QString& amcPath, const QString& asfPath)
 {
     LoadOutcome outcome;
     try {
-        auto clip = std::make_shared<const Clip>(loadClip(amcPath.toStdString(), asfPath.toStdString()));
+        auto clip = std::make_shared<const Clip>(loadClip(amcPath.toStdString(), clipOptions(asfPath)));
         if (clip->motion.frameCount() < 2)
             throw ParseError(amcPath.toStdString(), 0, 0, "the clip has fewer than two frames");
         outcome.clip = std::move(clip);

@@ -184,7 +184,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     onDocumentChanged();
     updateActions();
     updateWindowTitle();
-    statusBar()->showMessage(tr("Open an AMC clip (Ctrl+O) or drop one on the window."));
+    statusBar()->showMessage(tr("Open an AMC or BVH clip (Ctrl+O) or drop one on the window."));
 }
 
 MainWindow::~MainWindow()
@@ -212,7 +212,7 @@ void MainWindow::buildActions()
         addAction(action); // shortcuts work even while the menu bar is hidden
         return action;
     };
-    m_openAction = make(tr("&Open Clip…"), QKeySequence::Open, tr("Open an Acclaim AMC motion (its ASF is found beside it)"));
+    m_openAction = make(tr("&Open Clip…"), QKeySequence::Open, tr("Open an Acclaim AMC motion (its ASF is found beside it) or a BVH file"));
     m_openProjectAction = make(tr("Open &Project…"), QKeySequence(tr("Ctrl+Shift+O")), tr("Open a saved MotionCuts project"));
     m_saveAction = make(tr("&Save Project"), QKeySequence::Save, tr("Save clip, parameters and edited cuts as a project"));
     m_saveAsAction = make(tr("Save Project &As…"), QKeySequence::SaveAs, tr("Save the project under a new name"));
@@ -572,13 +572,13 @@ void MainWindow::saveSettings()
 bool MainWindow::openAny(const QString& path)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == QLatin1String("amc"))
+    if (suffix == QLatin1String("amc") || suffix == QLatin1String("bvh"))
         return openClip(path);
     if (suffix == QLatin1String("mcproj"))
         return openProject(path);
     if (suffix == QLatin1String("csv") || suffix == QLatin1String("txt"))
         return openGroundTruth(path);
-    showError(tr("Cannot open file"), tr("%1 is not an AMC clip, a MotionCuts project (.mcproj) or a ground-truth table (.csv, .txt).")
+    showError(tr("Cannot open file"), tr("%1 is not a clip (.amc, .bvh), a MotionCuts project (.mcproj) or a ground-truth table (.csv, .txt).")
                                            .arg(QFileInfo(path).fileName()));
     return false;
 }
@@ -693,7 +693,7 @@ void MainWindow::installClip(std::shared_ptr<const Clip> clip, const QString& am
                                  .arg(motion.frameCount())
                                  .arg(motion.fps, 0, 'f', 0)
                                  .arg(motion.durationSeconds(), 0, 'f', 1)
-                                 .arg(QFileInfo(QString::fromStdString(m_clip->asfPath)).fileName()),
+                                 .arg(QFileInfo(QString::fromStdString(m_clip->skeletonPath)).fileName()),
                              StatusTimeout);
 }
 
@@ -740,7 +740,7 @@ bool MainWindow::openProject(const QString& path)
     }
     pending->projectPath = QFileInfo(path).absoluteFilePath();
     const QString clipPath = pending->project->clipPath;
-    const QString asfPath = pending->project->asfPath;
+    const QString asfPath = pending->project->skeletonPath;
     return startOpen(clipPath, asfPath, std::move(pending));
 }
 
@@ -781,7 +781,7 @@ bool MainWindow::saveProject(const QString& path)
     }
     ProjectFile project;
     project.clipPath = m_clipPath;
-    project.asfPath = QString::fromStdString(m_clip->asfPath);
+    project.skeletonPath = QString::fromStdString(m_clip->skeletonPath);
     project.params = m_parameters->params();
     project.cuts = m_document->state();
     project.handEdited = m_document->isHandEdited();
@@ -804,7 +804,7 @@ bool MainWindow::saveProject(const QString& path)
 void MainWindow::openClipDialog()
 {
     const QString dir = m_clipPath.isEmpty() ? QSettings().value(QStringLiteral("files/lastDir")).toString() : QFileInfo(m_clipPath).absolutePath();
-    const QString path = m_dialogs->openFileName(this, tr("Open Clip"), dir, tr("Acclaim motion (*.amc *.AMC);;All files (*)"));
+    const QString path = m_dialogs->openFileName(this, tr("Open Clip"), dir, tr("Motion clips (*.amc *.AMC *.bvh *.BVH);;Acclaim motion (*.amc *.AMC);;BVH (*.bvh *.BVH);;All files (*)"));
     if (path.isEmpty())
         return;
     QSettings().setValue(QStringLiteral("files/lastDir"), QFileInfo(path).absolutePath());
@@ -875,7 +875,7 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event)
         return;
     for (const QUrl& url : event->mimeData()->urls()) {
         const QString suffix = QFileInfo(url.toLocalFile()).suffix().toLower();
-        if (url.isLocalFile() && (suffix == QLatin1String("amc") || suffix == QLatin1String("mcproj") || suffix == QLatin1String("csv") || suffix == QLatin1String("txt"))) {
+        if (url.isLocalFile() && (suffix == QLatin1String("amc") || suffix == QLatin1String("bvh") || suffix == QLatin1String("mcproj") || suffix == QLatin1String("csv") || suffix == QLatin1String("txt"))) {
             event->acceptProposedAction();
             return;
         }
@@ -890,7 +890,7 @@ void MainWindow::dropEvent(QDropEvent* event)
         if (url.isLocalFile())
             paths << url.toLocalFile();
     std::stable_sort(paths.begin(), paths.end(), [](const QString& a, const QString& b) {
-        auto rank = [](const QString& p) { const QString s = QFileInfo(p).suffix().toLower(); return s == QLatin1String("amc") || s == QLatin1String("mcproj") ? 0 : 1; };
+        auto rank = [](const QString& p) { const QString s = QFileInfo(p).suffix().toLower(); return s == QLatin1String("amc") || s == QLatin1String("bvh") || s == QLatin1String("mcproj") ? 0 : 1; };
         return rank(a) < rank(b);
     });
     for (const QString& path : paths)

@@ -35,8 +35,8 @@ void ProjectFile::save(const QString& path) const
     root[QStringLiteral("format")] = QStringLiteral("motioncuts-project");
     root[QStringLiteral("version")] = FormatVersion;
     root[QStringLiteral("clip")] = clipPath;
-    if (!asfPath.isEmpty())
-        root[QStringLiteral("asf")] = asfPath;
+    if (!skeletonPath.isEmpty())
+        root[QStringLiteral("asf")] = skeletonPath;
     QJsonObject p;
     p[QStringLiteral("method")] = QString::fromUtf8(methodName(params.method).data(), qsizetype(methodName(params.method).size()));
     p[QStringLiteral("feature_set")] = QString::fromUtf8(featureSetName(params.featureSet).data(), qsizetype(featureSetName(params.featureSet).size()));
@@ -98,7 +98,7 @@ ProjectFile ProjectFile::load(const QString& path)
     project.clipPath = resolved(path, root.value(QStringLiteral("clip")).toString());
     if (project.clipPath.isEmpty())
         throw ParseError(stdPath, 0, 0, "the project names no clip");
-    project.asfPath = resolved(path, root.value(QStringLiteral("asf")).toString());
+    project.skeletonPath = resolved(path, root.value(QStringLiteral("asf")).toString());
     const QJsonObject p = root.value(QStringLiteral("params")).toObject();
     if (auto m = methodFromName(p.value(QStringLiteral("method")).toString().toStdString()))
         project.params.method = *m;

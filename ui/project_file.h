@@ -11,8 +11,8 @@ namespace motioncuts {
 /// A saved editing session (JSON): which clip, the parameters, the cuts and labels as
 /// edited, and the ground truth used. Frames are source frame numbers.
 struct ProjectFile {
-    QString clipPath;              ///< AMC, absolute
-    QString asfPath;               ///< may be empty (found beside the AMC)
+    QString clipPath;              ///< AMC or BVH, absolute
+    QString skeletonPath;          ///< the ASF of an AMC clip; may be empty (found beside the AMC)
     SegmentationParams params;
     CutState cuts;
     bool handEdited = false;

@@ -27,10 +27,11 @@ public:
     explicit SkeletonGlWidget(QWidget* parent = nullptr);
     ~SkeletonGlWidget() override;
 
-    /// parents[j] is bone j's parent (-1 for the root); trajectories row r is source frame
-    /// firstFrame + r. `leftSide[j]` darkens left-side bones so the figure reads in 3D.
+    /// parents[j] is point j's parent (-1 for the top); a segment is drawn from each point to
+    /// its parent. Trajectories row r is source frame firstFrame + r. `leftSide[j]` darkens
+    /// left-side segments so the figure reads in 3D; `rootPoint` is followed by the camera.
     void setTrajectories(std::shared_ptr<const JointTrajectories> trajectories, std::vector<int> parents,
-                         std::vector<bool> leftSide, int firstFrame, double fps);
+                         std::vector<bool> leftSide, int firstFrame, double fps, int rootPoint = 0);
     void setFrame(int frameNumber);
     void setOverlay(const SegmentOverlay& overlay);
     void setFollowRoot(bool follow);
@@ -63,6 +64,7 @@ private:
     bool buildProgram(QOpenGLShaderProgram& program, const char* vert, const char* geom, const char* frag);
 
     std::shared_ptr<const JointTrajectories> m_trajectories;
+    int m_rootPoint = 0;
     std::vector<int> m_parents;
     std::vector<bool> m_leftSide;
     int m_firstFrame = 1;

@@ -32,14 +32,30 @@ std::string lower(std::string s)
     return s;
 }
 
-/// CMU names left bones "l..." and their mirror "r..."; "lowerback" has no mirror.
-std::vector<bool> leftSideBones(const Skeleton& skeleton)
+/// Left-side joints: CMU names them "l..." with a mirror "r..." ("lowerback" has none); BVH
+/// exporters say "Left" ("LeftArm", "mixamorig:LeftHand", "L_Hip" with an "R_Hip").
+bool isLeftSide(const Skeleton& skeleton, const std::string& name)
 {
-    std::vector<bool> left(skeleton.bones.size(), false);
-    for (std::size_t j = 0; j < skeleton.bones.size(); ++j) {
-        const std::string name = lower(skeleton.bones[j].name);
-        if (name.size() > 1 && name[0] == 'l') left[j] = skeleton.findBone("r" + name.substr(1)) >= 0;
+    const std::string folded = lower(name);
+    if (folded.find("left") != std::string::npos) return true;
+    const std::size_t colon = folded.rfind(':');
+    const std::string base = colon == std::string::npos ? folded : folded.substr(colon + 1);
+    if (base.size() > 1 && base[0] == 'l') {
+        const std::string prefix = colon == std::string::npos ? std::string() : name.substr(0, colon + 1);
+        return skeleton.findJoint(prefix + "r" + name.substr(prefix.size() + 1)) >= 0;
     }
+    return false;
+}
+
+/// One flag per drawn point (joints, then End Sites): a segment is left when its point's
+/// joint is; a joint's segment runs from its parent, an End Site's from its own joint.
+std::vector<bool> leftSidePoints(const Skeleton& skeleton, const std::vector<int>& parents)
+{
+    std::vector<bool> left(parents.size(), false);
+    for (std::size_t j = 0; j < skeleton.joints.size(); ++j)
+        left[j] = isLeftSide(skeleton, skeleton.joints[j].name);
+    for (std::size_t p = skeleton.joints.size(); p < parents.size(); ++p)
+        left[p] = left[std::size_t(parents[p])];
     return left;
 }
 } // namespace
@@ -118,12 +134,32 @@ void SkeletonView::setClip(std::shared_ptr<const Clip> clip)
         return;
     }
     const ForwardKinematics fk(m_clip->skeleton);
-    auto trajectories = std::make_shared<const JointTrajectories>(fk.computeAll(m_clip->motion));
+    // Joints' origins and End Sites: what any hierarchy looks like, drawn parent to child.
+    // Only the body, the root and what hangs below it: a fixed joint above the root (a BVH's
+    // joint_Root left at the world origin) would draw a line across the room.
+    const JointTrajectories all = fk.computeDrawing(m_clip->motion);
+    const std::vector<int> allParents = fk.drawingParents();
+    const std::vector<bool> allLeft = leftSidePoints(m_clip->skeleton, allParents);
+    std::vector<int> kept(allParents.size(), -1); // new index of each body point
     std::vector<int> parents;
-    parents.reserve(m_clip->skeleton.bones.size());
-    for (const Bone& bone : m_clip->skeleton.bones) parents.push_back(bone.parent);
-    m_gl->setTrajectories(std::move(trajectories), std::move(parents), leftSideBones(m_clip->skeleton),
-                          m_clip->motion.firstFrame, m_clip->motion.fps);
+    std::vector<bool> left;
+    for (std::size_t p = 0; p < allParents.size(); ++p) {
+        const int parent = allParents[p];
+        const bool body = int(p) == m_clip->skeleton.rootJoint || (parent >= 0 && kept[std::size_t(parent)] >= 0);
+        if (!body) continue;
+        kept[p] = int(parents.size());
+        parents.push_back(int(p) == m_clip->skeleton.rootJoint ? -1 : kept[std::size_t(parent)]);
+        left.push_back(allLeft[p]);
+    }
+    auto trajectories = std::make_shared<JointTrajectories>();
+    trajectories->frameCount = all.frameCount;
+    trajectories->jointCount = int(parents.size());
+    trajectories->positions.reserve(std::size_t(all.frameCount) * parents.size());
+    for (int f = 0; f < all.frameCount; ++f)
+        for (std::size_t p = 0; p < allParents.size(); ++p)
+            if (kept[p] >= 0) trajectories->positions.push_back(all.at(f, int(p)));
+    m_gl->setTrajectories(std::move(trajectories), std::move(parents), std::move(left), m_clip->motion.firstFrame,
+                          m_clip->motion.fps, 0);
 }
 
 void SkeletonView::setFrame(int frameNumber)

@@ -65,7 +65,7 @@ Clip splice(const std::vector<fs::path>& amcs, int frames, double fps)
     Clip first = loadClip(amcs.front().string(), "", AmcReadOptions{fps});
     Clip out = first;
     out.motion.values.clear();
-    out.amcPath = "splice of " + std::to_string(amcs.size()) + " clips";
+    out.motionPath = "splice of " + std::to_string(amcs.size()) + " clips";
     std::vector<Motion> motions{first.motion};
     for (size_t i = 1; i < amcs.size(); ++i)
         motions.push_back(AmcReader::readFile(amcs[i].string(), first.skeleton, AmcReadOptions{fps}));
@@ -121,8 +121,8 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
         const std::string amc = a.positionals()[0];
         const std::string asf = a.value("asf").value_or(findAsfFor(amc));
         clip.skeleton = AsfReader::readFile(asf);
-        clip.asfPath = asf;
-        clip.amcPath = amc;
+        clip.skeletonPath = asf;
+        clip.motionPath = amc;
         megabytes = double(fs::file_size(amc)) / 1e6;
         readMs = medianMs(repeats, [&] { clip.motion = AmcReader::readFile(amc, clip.skeleton, AmcReadOptions{fps}); });
     }
@@ -133,7 +133,7 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
         std::snprintf(line, sizeof line, "  %-28s %10.3f ms  %s\n", stage, ms, note.c_str());
         out << line;
     };
-    out << "clip: " << clip.amcPath << ", " << clip.motion.frameCount() << " frames at " << fps << " fps; working "
+    out << "clip: " << clip.motionPath << ", " << clip.motion.frameCount() << " frames at " << fps << " fps; working "
         << params.workingFps << " fps, sigma " << params.sigmaFrames << " frames (" << params.sigmaSeconds() << " s), K "
         << params.k << ", features " << featureSetName(params.featureSet) << "; medians of " << repeats << " runs\n";
     if (readMs > 0.0)

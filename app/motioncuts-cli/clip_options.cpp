@@ -2,16 +2,28 @@
 #include "clip_options.h"
 
 #include "core/io/clip_loader.h"
+#include "core/skeleton/clip_conventions.h"
 
 namespace motioncuts::cli {
 
 Clip loadClipFrom(const Arguments& args, const std::string& amcPath)
 {
-    AmcReadOptions options;
-    options.fps = args.number("fps", 120.0);
-    if (!(options.fps > 0.0))
+    ClipLoadOptions options;
+    options.amcFps = args.number("fps", 120.0);
+    if (!(options.amcFps > 0.0))
         throw UsageError{"--fps must be positive"};
-    return loadClip(amcPath, args.value("asf").value_or(""), options);
+    options.skeletonPath = args.value("asf").value_or("");
+    if (const auto units = args.value("units")) {
+        options.metresPerUnit = metresPerUnitFromName(*units);
+        if (!options.metresPerUnit)
+            throw UsageError{"--units must be m, cm, in or mm"};
+    }
+    if (const auto up = args.value("up")) {
+        options.up = upAxisFromName(*up);
+        if (!options.up)
+            throw UsageError{"--up must be y or z"};
+    }
+    return loadClip(amcPath, options);
 }
 
 SegmentationParams segmentationParamsFrom(const Arguments& args)

@@ -87,12 +87,12 @@ int runExport(const std::vector<std::string>& args, std::ostream& out)
     const fs::path target = folder / (base + ".amc");
     // The ASF keeps its own name, so exports of several ranges share one skeleton file and
     // findAsfFor("86_01_100-250.amc") finds "86.asf" again.
-    const fs::path asfTarget = folder / (clip.asfPath.empty() ? fs::path(base + ".asf") : fs::path(clip.asfPath).filename());
+    const fs::path asfTarget = folder / (clip.skeletonPath.empty() ? fs::path(base + ".asf") : fs::path(clip.skeletonPath).filename());
     if (!force && fs::exists(target))
         throw std::runtime_error(target.string() + " exists; pass --force to overwrite");
     // An identical skeleton already in the folder (an earlier export) is kept as it is.
-    const bool asfPresent = !clip.asfPath.empty() && fs::exists(asfTarget)
-                            && (fs::equivalent(asfTarget, clip.asfPath, ec) || readBytes(asfTarget) == readBytes(clip.asfPath));
+    const bool asfPresent = !clip.skeletonPath.empty() && fs::exists(asfTarget)
+                            && (fs::equivalent(asfTarget, clip.skeletonPath, ec) || readBytes(asfTarget) == readBytes(clip.skeletonPath));
     if (!asfPresent)
         AmcWriter::copyAsf(asfTarget, clip, {force});
     AmcWriter::write(target, clip, firstRow, lastRow, {force});

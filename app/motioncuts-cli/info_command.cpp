@@ -13,7 +13,7 @@ namespace motioncuts::cli {
 
 int runInfo(const std::vector<std::string>& args, std::ostream& out)
 {
-    const Arguments arguments(args, {"asf", "fps"}, {});
+    const Arguments arguments(args, {"asf", "fps", "units", "up"}, {});
     if (arguments.positionals().size() != 1)
         throw UsageError{"info needs exactly one CLIP.amc"};
     const Clip clip = loadClipFrom(arguments, arguments.positionals()[0]);
@@ -22,10 +22,14 @@ int runInfo(const std::vector<std::string>& args, std::ostream& out)
 
     char duration[32];
     std::snprintf(duration, sizeof duration, "%.3f", motion.durationSeconds());
-    out << "clip: " << clip.amcPath << '\n'
-        << "asf: " << clip.asfPath << '\n'
+    out << "clip: " << clip.motionPath << '\n'
+        << "format: " << (clip.format == ClipFormat::Bvh ? "bvh" : "asf/amc") << '\n'
+        << "asf: " << clip.skeletonPath << '\n'
         << "skeleton: " << skeleton.name << '\n'
-        << "bones: " << skeleton.bones.size() << " (root included)\n"
+        << "joints: " << skeleton.joints.size() << " (root included)\n"
+        << "root joint: " << skeleton.joints[size_t(skeleton.rootJoint)].name << '\n'
+        << "metres per unit: " << skeleton.metresPerUnit << '\n'
+        << "up axis: " << (skeleton.up == UpAxis::Y ? "y" : "z") << '\n'
         << "dofs: " << skeleton.channelCount() << '\n'
         << "frames: " << motion.frameCount() << '\n'
         << "first frame: " << motion.firstFrame << '\n'
@@ -33,12 +37,12 @@ int runInfo(const std::vector<std::string>& args, std::ostream& out)
         << "fps: " << motion.fps << '\n'
         << "duration: " << duration << " s\n"
         << "angles: " << (motion.anglesInDegrees ? "degrees" : "radians") << '\n'
-        << "bone list (name, parent, dofs):\n";
-    for (const Bone& bone : skeleton.bones) {
-        out << "  " << bone.name << "  " << (bone.parent < 0 ? "-" : skeleton.bones[size_t(bone.parent)].name) << " ";
-        if (bone.dofs.empty())
+        << "joint list (name, parent, channels):\n";
+    for (const Joint& bone : skeleton.joints) {
+        out << "  " << bone.name << "  " << (bone.parent < 0 ? "-" : skeleton.joints[size_t(bone.parent)].name) << " ";
+        if (bone.channels.empty())
             out << " (none)";
-        for (Channel dof : bone.dofs)
+        for (Channel dof : bone.channels)
             out << ' ' << channelName(dof);
         out << '\n';
     }

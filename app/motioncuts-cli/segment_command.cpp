@@ -105,7 +105,7 @@ int runSegment(const std::vector<std::string>& args, std::ostream& out)
     if (extension == ".csv")
         writeCutsCsv(outPath, segments, options);
     else
-        writeCutsJson(outPath, segments, describeResult(result, clip->amcPath, motion.fps), options);
+        writeCutsJson(outPath, segments, describeResult(result, clip->motionPath, motion.fps), options);
 
     out << segments.size() << " segments (" << methodName(result.params.method) << ", sigma "
         << result.params.sigmaFrames << " frames = " << result.params.sigmaSeconds() << " s at "

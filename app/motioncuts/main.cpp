@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// motioncuts [CLIP.amc | PROJECT.mcproj] [--sigma S] [--k K] [--gt FILE]
+// motioncuts [CLIP.amc | CLIP.bvh | PROJECT.mcproj] [--sigma S] [--k K] [--gt FILE]
 //            [--screenshot FILE] [--benchmark-response [--repeat N]]
 
 #include "ui/console_dialogs.h"
@@ -28,7 +28,7 @@ void describeOptions(QCommandLineParser& parser)
     parser.setApplicationDescription(QStringLiteral("Segment motion capture into behaviours with normalized cuts."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("AMC clip or .mcproj project to open"), QStringLiteral("[file]"));
+    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("AMC or BVH clip, or .mcproj project, to open"), QStringLiteral("[file]"));
     parser.addOptions({
         {QStringLiteral("sigma"), QStringLiteral("Sigma in working frames."), QStringLiteral("S")},
         {QStringLiteral("k"), QStringLiteral("Number of segments."), QStringLiteral("K")},

@@ -103,11 +103,12 @@ MemoryEstimate estimateSegmentationMemory(const Clip& clip, const SegmentationPa
         : 1.0;
 
     // Raw columns per set, as FeatureExtractor builds them.
-    const int joints = int(skeleton.bones.size());
+    const int joints = int(skeleton.joints.size());
     int rotationDofs = 0;
-    for (size_t b = 1; b < skeleton.bones.size(); ++b)
-        for (Channel c : skeleton.bones[b].dofs)
-            rotationDofs += isRotation(c) ? 1 : 0;
+    for (size_t b = 0; b < skeleton.joints.size(); ++b)
+        if (!skeleton.isRootChain(int(b)))
+            for (Channel c : skeleton.joints[b].channels)
+                rotationDofs += isRotation(c) ? 1 : 0;
     const int others = std::max(joints - 1, 0);
     const int jointAngleColumns = 2 * rotationDofs + 7 + 3 * others + 4;
     int columns = 0;

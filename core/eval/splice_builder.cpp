@@ -36,22 +36,31 @@ struct RootLayout {
 
 RootLayout rootLayout(const Skeleton& skeleton)
 {
+    // The clip's root (Skeleton::rootJoint), its channels as indices into a motion row and its
+    // rotations in the order they act (a BVH lists the last-acting one first).
     RootLayout layout;
-    const Bone& root = skeleton.bones.at(0);
-    for (size_t d = 0; d < root.dofs.size(); ++d) {
-        const Channel ch = root.dofs[d];
+    const Joint& root = skeleton.joints.at(size_t(skeleton.rootJoint));
+    const int base = skeleton.channelOffsets()[size_t(skeleton.rootJoint)];
+    std::vector<std::pair<int, int>> rotations; // (channel, axis)
+    for (size_t d = 0; d < root.channels.size(); ++d) {
+        const Channel ch = root.channels[d];
         if (isTranslation(ch))
-            layout.translation[size_t(int(ch) - int(Channel::TX))] = int(d);
-        else if (isRotation(ch) && layout.rotationCount < 3) {
-            layout.rotationChannel[size_t(layout.rotationCount)] = int(d);
-            layout.rotationAxes[size_t(layout.rotationCount)] = int(ch) - int(Channel::RX);
-            ++layout.rotationCount;
-        }
+            layout.translation[size_t(int(ch) - int(Channel::TX))] = base + int(d);
+        else if (isRotation(ch))
+            rotations.emplace_back(base + int(d), int(ch) - int(Channel::RX));
     }
-    const double toRadians = skeleton.asfAnglesInDegrees ? std::numbers::pi / 180.0 : 1.0;
-    layout.c = ForwardKinematics::eulerToMatrix(skeleton.rootOrientation * toRadians, skeleton.rootAxisOrder);
+    if (!root.firstListedRotationFirst)
+        std::reverse(rotations.begin(), rotations.end());
+    for (const auto& [channel, axis] : rotations) {
+        if (layout.rotationCount == 3)
+            break;
+        layout.rotationChannel[size_t(layout.rotationCount)] = channel;
+        layout.rotationAxes[size_t(layout.rotationCount)] = axis;
+        ++layout.rotationCount;
+    }
+    layout.c = root.restAxes;
     layout.cInverse = glm::transpose(layout.c);
-    layout.offset = skeleton.rootPosition;
+    layout.offset = root.offset;
     return layout;
 }
 
@@ -141,39 +150,41 @@ Splice SpliceBuilder::build(const std::vector<Clip>& clips, const SpliceOptions&
     const int channels = m0.channelCount;
     for (const Clip& clip : clips) {
         if (clip.motion.channelCount != channels || clip.motion.channelCount != first.skeleton.channelCount())
-            throw std::invalid_argument("spliced clips must share one skeleton (channel counts differ: " + clip.amcPath + ")");
+            throw std::invalid_argument("spliced clips must share one skeleton (channel counts differ: " + clip.motionPath + ")");
         if (clip.motion.fps != m0.fps || clip.motion.anglesInDegrees != m0.anglesInDegrees)
-            throw std::invalid_argument("spliced clips must share frame rate and angle unit: " + clip.amcPath);
+            throw std::invalid_argument("spliced clips must share frame rate and angle unit: " + clip.motionPath);
     }
     const int fade = int(std::lround(options.crossFadeSeconds * m0.fps));
     for (const Clip& clip : clips)
         if (clip.motion.frameCount() <= 2 * fade + 1)
-            throw std::invalid_argument("clip " + clip.amcPath + " is too short for a " + std::to_string(options.crossFadeSeconds)
+            throw std::invalid_argument("clip " + clip.motionPath + " is too short for a " + std::to_string(options.crossFadeSeconds)
                                         + " s cross-fade at both ends");
 
     const double toRadians = m0.anglesInDegrees ? std::numbers::pi / 180.0 : 1.0;
     const double turn = m0.anglesInDegrees ? 360.0 : 2.0 * std::numbers::pi;
     const RootLayout root = rootLayout(first.skeleton);
     const std::vector<int> offsets = first.skeleton.channelOffsets();
-    // Rotation channels of the non-root bones (blended along the shortest angle).
+    // Rotation channels of the joints other than the root (blended along the shortest angle).
     std::vector<bool> isAngle(size_t(channels), false);
-    for (size_t bone = 1; bone < first.skeleton.bones.size(); ++bone)
-        for (size_t d = 0; d < first.skeleton.bones[bone].dofs.size(); ++d)
-            if (isRotation(first.skeleton.bones[bone].dofs[d]))
-                isAngle[size_t(offsets[bone]) + d] = true;
+    for (size_t joint = 0; joint < first.skeleton.joints.size(); ++joint)
+        if (int(joint) != first.skeleton.rootJoint)
+            for (size_t d = 0; d < first.skeleton.joints[joint].channels.size(); ++d)
+                if (isRotation(first.skeleton.joints[joint].channels[d]))
+                    isAngle[size_t(offsets[joint]) + d] = true;
     const bool rotate = options.alignRoot && root.canRotate();
     const bool translate = options.alignRoot && root.translation[0] >= 0 && root.translation[2] >= 0;
 
     Splice splice;
     splice.clip.skeleton = first.skeleton;
-    splice.clip.asfPath = first.asfPath;
+    splice.clip.skeletonPath = first.skeletonPath;
+    splice.clip.format = first.format;
     splice.clip.motion.firstFrame = 1;
     splice.clip.motion.fps = m0.fps;
     splice.clip.motion.anglesInDegrees = m0.anglesInDegrees;
     splice.clip.motion.channelCount = channels;
     std::vector<double>& out = splice.clip.motion.values;
     out = m0.values;
-    auto stem = [](const Clip& c) { return std::filesystem::path(c.amcPath).stem().string(); };
+    auto stem = [](const Clip& c) { return std::filesystem::path(c.motionPath).stem().string(); };
     splice.partNames.push_back(stem(first));
     splice.partFrameCounts.push_back(m0.frameCount());
 
@@ -251,7 +262,7 @@ Splice SpliceBuilder::build(const std::vector<Clip>& clips, const SpliceOptions&
         splice.partFrameCounts.push_back(nB);
         splice.cutFrames.push_back(1 + (fade > 0 ? overlapStart + half : nA));
     }
-    splice.clip.amcPath = "splice";
+    splice.clip.motionPath = "splice";
     return splice;
 }
 

@@ -85,8 +85,19 @@ double yawOf(const glm::dmat3& rootRotation)
     return std::atan2(forward.x, forward.z);
 }
 
+/// Every joint but the root: their tips are the points the features follow.
+std::vector<int> nonRootJoints(const Skeleton& skeleton)
+{
+    std::vector<int> joints;
+    for (int j = 0; j < int(skeleton.joints.size()); ++j)
+        if (j != skeleton.rootJoint)
+            joints.push_back(j);
+    return joints;
+}
+
 struct PoseSamples {
-    std::vector<glm::dvec3> positions; // rows x joints, metres
+    std::vector<glm::dvec3> positions; // rows x joints, metres: each joint's tip
+    std::vector<glm::dvec3> rootPositions; // the root joint's origin, per row
     std::vector<glm::dmat3> rootRotations;
     std::vector<double> sines, cosines; // rows x channels (or one row): every rotation channel's
     int joints = 0;
@@ -100,10 +111,13 @@ PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const Pr
 {
     const ForwardKinematics fk(clip.skeleton);
     PoseSamples poses;
-    poses.joints = int(clip.skeleton.bones.size());
+    poses.joints = int(clip.skeleton.joints.size());
     poses.channels = fk.channelCount();
     poses.positions.resize(rows.size() * size_t(poses.joints));
+    poses.rootPositions.resize(rows.size());
     poses.rootRotations.resize(rows.size());
+    std::vector<glm::dvec3> origins(size_t(poses.joints));
+    const size_t root = size_t(clip.skeleton.rootJoint);
     const size_t tableRows = keepSinCos ? rows.size() : 1;
     poses.sines.assign(tableRows * size_t(poses.channels), 0.0);
     poses.cosines.assign(tableRows * size_t(poses.channels), 1.0);
@@ -116,7 +130,9 @@ PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const Pr
         const std::span<double> cosines(poses.cosines.data() + at, size_t(poses.channels));
         fk.sinCos(frame, clip.motion.anglesInDegrees, sines, cosines);
         fk.computeFrame(frame, sines, cosines,
-                        std::span<glm::dvec3>(poses.positions.data() + i * size_t(poses.joints), size_t(poses.joints)));
+                        std::span<glm::dvec3>(poses.positions.data() + i * size_t(poses.joints), size_t(poses.joints)),
+                        {}, origins);
+        poses.rootPositions[i] = origins[root];
         poses.rootRotations[i] = fk.rootRotation(sines, cosines);
     }
     return poses;
@@ -127,15 +143,16 @@ FeatureMatrix rootDistances(const Clip& clip, const std::vector<int>& rows, cons
     const PoseSamples poses = samplePoses(clip, rows, progress, false);
     const int n = int(rows.size());
     const int joints = poses.joints;
+    const std::vector<int> others = nonRootJoints(clip.skeleton);
     FeatureMatrix f;
-    f.values.resize(n, joints - 1);
+    f.values.resize(n, Eigen::Index(others.size()));
     for (int i = 0; i < n; ++i) {
         const glm::dvec3* p = poses.positions.data() + size_t(i) * size_t(joints);
-        for (int j = 1; j < joints; ++j)
-            f.values(i, j - 1) = glm::length(p[j] - p[0]);
+        for (size_t k = 0; k < others.size(); ++k)
+            f.values(i, Eigen::Index(k)) = glm::length(p[others[k]] - poses.rootPositions[size_t(i)]);
     }
-    for (int j = 1; j < joints; ++j)
-        f.names.push_back("dist_" + clip.skeleton.bones[size_t(j)].name);
+    for (int j : others)
+        f.names.push_back("dist_" + clip.skeleton.joints[size_t(j)].name);
     return f;
 }
 
@@ -143,18 +160,20 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
 {
     const Skeleton& skeleton = clip.skeleton;
     const int n = int(rows.size());
-    const std::vector<int> offsets = skeleton.channelOffsets();
 
+    const std::vector<int> offsets = skeleton.channelOffsets();
     // Three blocks side by side in one matrix: angles | attitude | velocities.
     FeatureMatrix out;
     std::vector<int> angleChannels;
-    for (size_t b = 1; b < skeleton.bones.size(); ++b) {
-        const Bone& bone = skeleton.bones[b];
-        for (size_t d = 0; d < bone.dofs.size(); ++d) {
-            if (!isRotation(bone.dofs[d]))
+    for (size_t b = 0; b < skeleton.joints.size(); ++b) {
+        if (skeleton.isRootChain(int(b)))
+            continue; // the root's attitude is block 2
+        const Joint& bone = skeleton.joints[b];
+        for (size_t d = 0; d < bone.channels.size(); ++d) {
+            if (!isRotation(bone.channels[d]))
                 continue;
             angleChannels.push_back(offsets[b] + int(d));
-            const std::string name = bone.name + "." + std::string(channelName(bone.dofs[d]));
+            const std::string name = bone.name + "." + std::string(channelName(bone.channels[d]));
             out.names.push_back("sin " + name);
             out.names.push_back("cos " + name);
         }
@@ -163,7 +182,8 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
     const PoseSamples poses = samplePoses(clip, rows, progress, true);
     const int joints = poses.joints;
     constexpr Eigen::Index attitudeColumns = 7;
-    const Eigen::Index velocityColumns = Eigen::Index(3 * (joints - 1) + 4);
+    const std::vector<int> others = nonRootJoints(skeleton);
+    const Eigen::Index velocityColumns = Eigen::Index(3 * others.size() + 4);
     out.values.resize(n, angleColumns + attitudeColumns + velocityColumns);
 
     // Block 1: sin/cos of every non-root rotation dof (wrap-free angle representation), as
@@ -185,28 +205,28 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
         const glm::dmat3 local = inverseHeading[size_t(i)] * poses.rootRotations[size_t(i)];
         const glm::dvec3 up = local * glm::dvec3(0, 1, 0);
         const glm::dvec3 fwd = local * glm::dvec3(0, 0, 1);
-        attitude.row(i) << up.x, up.y, up.z, fwd.x, fwd.y, fwd.z, poses.positions[size_t(i) * size_t(joints)].y;
+        attitude.row(i) << up.x, up.y, up.z, fwd.x, fwd.y, fwd.z, poses.rootPositions[size_t(i)].y;
     }
 
     // Block 3: velocities in the heading frame, central differences at the working rate
     // (one-sided at the ends).
     auto velocity = out.values.rightCols(velocityColumns);
-    for (int j = 1; j < joints; ++j)
+    for (int j : others)
         for (const char* axis : {"x", "y", "z"})
-            out.names.push_back("vel " + skeleton.bones[size_t(j)].name + "." + axis);
+            out.names.push_back("vel " + skeleton.joints[size_t(j)].name + "." + axis);
     out.names.insert(out.names.end(), {"root vel.x", "root vel.y", "root vel.z", "yaw rate"});
     auto relative = [&](int i, int j) {
         const glm::dvec3* p = poses.positions.data() + size_t(i) * size_t(joints);
-        return inverseHeading[size_t(i)] * (p[j] - p[0]);
+        return inverseHeading[size_t(i)] * (p[j] - poses.rootPositions[size_t(i)]);
     };
     for (int i = 0; i < n; ++i) {
         const int a = std::max(0, i - 1), b = std::min(n - 1, i + 1);
         const double dt = b > a ? double(b - a) / fps : 1.0;
-        for (int j = 1; j < joints; ++j) {
-            const glm::dvec3 v = (relative(b, j) - relative(a, j)) / dt;
-            velocity.row(i).segment(3 * (j - 1), 3) << v.x, v.y, v.z;
+        for (size_t k = 0; k < others.size(); ++k) {
+            const glm::dvec3 v = (relative(b, others[k]) - relative(a, others[k])) / dt;
+            velocity.row(i).segment(3 * Eigen::Index(k), 3) << v.x, v.y, v.z;
         }
-        const glm::dvec3 rootDelta = poses.positions[size_t(b) * size_t(joints)] - poses.positions[size_t(a) * size_t(joints)];
+        const glm::dvec3 rootDelta = poses.rootPositions[size_t(b)] - poses.rootPositions[size_t(a)];
         const glm::dvec3 rootVelocity = inverseHeading[size_t(i)] * rootDelta / dt;
         double dyaw = yawOf(poses.rootRotations[size_t(b)]) - yawOf(poses.rootRotations[size_t(a)]);
         dyaw = std::remainder(dyaw, 2.0 * std::numbers::pi);
@@ -424,7 +444,7 @@ FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const 
                                         const ProgressCallback& progress)
 {
     const Motion& motion = clip.motion;
-    if (motion.frameCount() == 0 || clip.skeleton.bones.empty())
+    if (motion.frameCount() == 0 || clip.skeleton.joints.empty())
         throw std::invalid_argument("cannot compute features of an empty clip");
     if (motion.channelCount != clip.skeleton.channelCount())
         throw std::invalid_argument("motion has " + std::to_string(motion.channelCount)

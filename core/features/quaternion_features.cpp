@@ -43,15 +43,15 @@ FeatureMatrix quaternionFeatures(const Clip& clip, double workingFps)
     std::vector<RotatedBone> rotated;
     FeatureMatrix result;
     result.fps = workingFps;
-    for (size_t b = 0; b < skeleton.bones.size(); ++b) {
+    for (size_t b = 0; b < skeleton.joints.size(); ++b) {
         bool hasRotation = false;
-        for (Channel c : skeleton.bones[b].dofs)
+        for (Channel c : skeleton.joints[b].channels)
             hasRotation = hasRotation || isRotation(c);
         if (!hasRotation)
             continue; // e.g. CMU's hip joints: fixed bones carry no behaviour
         rotated.push_back({int(b), offsets[b]});
         for (const char* part : {".qw", ".qx", ".qy", ".qz"})
-            result.names.push_back(skeleton.bones[b].name + part);
+            result.names.push_back(skeleton.joints[b].name + part);
     }
 
     const int sourceFrames = motion.frameCount();
@@ -69,14 +69,17 @@ FeatureMatrix quaternionFeatures(const Clip& clip, double workingFps)
     for (int i = 0; i < frames; ++i) {
         const std::span<const double> values = motion.frame(result.sourceRows[size_t(i)]);
         for (size_t j = 0; j < rotated.size(); ++j) {
-            const Bone& bone = skeleton.bones[size_t(rotated[j].bone)];
+            const Joint& bone = skeleton.joints[size_t(rotated[j].bone)];
             glm::dquat q(1.0, 0.0, 0.0, 0.0);
-            for (size_t d = 0; d < bone.dofs.size(); ++d) {
-                if (!isRotation(bone.dofs[d]))
+            const size_t count = bone.channels.size();
+            for (size_t k = 0; k < count; ++k) {
+                // In the order the rotations act (Joint::firstListedRotationFirst).
+                const size_t d = bone.firstListedRotationFirst ? k : count - 1 - k;
+                if (!isRotation(bone.channels[d]))
                     continue;
                 const double angle = values[size_t(rotated[j].firstChannel) + d] * toRadians;
-                // Later dofs act after earlier ones: left-multiply.
-                q = glm::angleAxis(angle, unitAxis(bone.dofs[d])) * q;
+                // Later rotations act after earlier ones: left-multiply.
+                q = glm::angleAxis(angle, unitAxis(bone.channels[d])) * q;
             }
             q = glm::normalize(q);
             Eigen::Vector4d v(q.w, q.x, q.y, q.z);

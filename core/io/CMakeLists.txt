@@ -7,6 +7,7 @@ motioncuts_core_library(io
     text_scanner.cpp
     asf_reader.cpp
     amc_reader.cpp
+    bvh_reader.cpp
     clip_loader.cpp
     ground_truth_reader.cpp
     atomic_file_writer.cpp

@@ -22,8 +22,8 @@ class BoneLookup {
 public:
     explicit BoneLookup(const Skeleton& skeleton)
     {
-        for (size_t i = 0; i < skeleton.bones.size(); ++i) {
-            fold(skeleton.bones[i].name);
+        for (size_t i = 0; i < skeleton.joints.size(); ++i) {
+            fold(skeleton.joints[i].name);
             m_map.emplace(m_buffer, int(i));
         }
     }
@@ -52,10 +52,10 @@ bool looksLikeFrameNumber(std::string_view token)
     return (c >= '0' && c <= '9') || ((c == '-' || c == '+') && token.size() > 1 && token[1] >= '0' && token[1] <= '9');
 }
 
-std::string dofList(const Bone& bone)
+std::string dofList(const Joint& bone)
 {
     std::string text;
-    for (Channel c : bone.dofs) {
+    for (Channel c : bone.channels) {
         if (!text.empty())
             text += ' ';
         text += channelName(c);
@@ -76,7 +76,7 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
 {
     if (!(options.fps > 0.0) || !std::isfinite(options.fps))
         throw std::invalid_argument("AmcReadOptions::fps must be a positive number");
-    if (skeleton.bones.empty())
+    if (skeleton.joints.empty())
         throw std::invalid_argument("AmcReader: the skeleton has no bones");
     if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
         throw ParseError(path, 0, 0, "empty file; expected AMC motion data");
@@ -86,11 +86,11 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
     motion.fps = options.fps;
     motion.channelCount = skeleton.channelCount();
     const std::vector<int> offsets = skeleton.channelOffsets();
-    const size_t boneCount = skeleton.bones.size();
+    const size_t boneCount = skeleton.joints.size();
     const size_t channels = size_t(motion.channelCount);
     size_t requiredBones = 0; // bones with dofs: must appear in every frame
-    for (const Bone& bone : skeleton.bones)
-        requiredBones += bone.dofs.empty() ? 0 : 1;
+    for (const Joint& bone : skeleton.joints)
+        requiredBones += bone.channels.empty() ? 0 : 1;
 
     BoneLookup lookup(skeleton);
     std::vector<int> seenInFrame(boneCount, -1); // frame row in which the bone was last seen
@@ -111,11 +111,11 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
         if (!haveFrame || bonesInFrame == requiredBones)
             return;
         for (size_t b = 0; b < boneCount; ++b)
-            if (!skeleton.bones[b].dofs.empty() && seenInFrame[b] != row)
+            if (!skeleton.joints[b].channels.empty() && seenInFrame[b] != row)
                 throw ParseError(path, atLine, 0,
                                  "frame " + std::to_string(frameNumber) + " (line " + std::to_string(frameLine)
                                      + ") has " + std::to_string(bonesInFrame) + " of " + std::to_string(requiredBones)
-                                     + " bones; bone " + TextScanner::quote(skeleton.bones[b].name) + " is missing"
+                                     + " bones; bone " + TextScanner::quote(skeleton.joints[b].name) + " is missing"
                                      + (atLine == scanner.lineNumber() && scanner.atEnd() ? " (file truncated?)" : ""));
     };
 
@@ -183,7 +183,7 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
         const size_t position = current.size();
         if (position < predicted.size()) {
             const int guess = predicted[position];
-            const std::string& name = skeleton.bones[size_t(guess)].name;
+            const std::string& name = skeleton.joints[size_t(guess)].name;
             if (token == name || equalsIgnoringCase(token, name)) // exact first: the usual case, inline
                 bone = guess;
         }
@@ -198,7 +198,7 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
         }
         if (!haveFrame)
             scanner.fail("bone data before the first frame number; expected a frame number line", token);
-        const Bone& info = skeleton.bones[size_t(bone)];
+        const Joint& info = skeleton.joints[size_t(bone)];
         if (seenInFrame[size_t(bone)] == row)
             scanner.fail("bone " + TextScanner::quote(info.name) + " appears twice in frame " + std::to_string(frameNumber)
                              + " (first at line " + std::to_string(seenLine[size_t(bone)]) + ")",
@@ -206,11 +206,11 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
         seenInFrame[size_t(bone)] = row;
         seenLine[size_t(bone)] = scanner.lineNumber();
         current.push_back(bone);
-        if (!info.dofs.empty())
+        if (!info.channels.empty())
             ++bonesInFrame;
 
         double* out = motion.values.data() + size_t(row) * channels + size_t(offsets[size_t(bone)]);
-        const size_t dofCount = info.dofs.size();
+        const size_t dofCount = info.channels.size();
         // Hot loop: numbers are parsed in place, straight from the line, no tokenising first.
         const char* p = token.data() + token.size();
         const char* const lineEnd = scanner.line().data() + scanner.line().size();
@@ -231,7 +231,7 @@ Motion AmcReader::parse(std::string_view text, const Skeleton& skeleton, const s
                 while (stop < lineEnd && !TextScanner::isSpace(*stop))
                     ++stop;
                 number = scanner.toDouble(std::string_view(p, size_t(stop - p)),
-                                          "value of " + info.name + " " + std::string(channelName(info.dofs[k])),
+                                          "value of " + info.name + " " + std::string(channelName(info.channels[k])),
                                           kMaxMagnitude);
             }
             out[k] = number;

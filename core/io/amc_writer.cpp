@@ -20,6 +20,9 @@ void checkRange(const Clip& clip, int firstRow, int lastRow)
     if (firstRow < 0 || lastRow >= frames || firstRow > lastRow)
         throw std::invalid_argument("AmcWriter: rows " + std::to_string(firstRow) + ".." + std::to_string(lastRow)
                                     + " are not a range inside the motion's " + std::to_string(frames) + " rows");
+    if (!clip.skeleton.acclaim)
+        throw std::invalid_argument("an Acclaim ASF/AMC can only be written for a clip read from ASF/AMC; this skeleton"
+                                    " came from a BVH file (export it as BVH instead)");
     if (clip.motion.channelCount != clip.skeleton.channelCount())
         throw std::invalid_argument("AmcWriter: motion has " + std::to_string(clip.motion.channelCount)
                                     + " channels per frame, skeleton has " + std::to_string(clip.skeleton.channelCount()));
@@ -48,10 +51,10 @@ std::string AmcWriter::format(const Clip& clip, int firstRow, int lastRow)
         out += std::to_string(row - firstRow + 1);
         out += '\n';
         const std::span<const double> values = motion.frame(row);
-        for (size_t b = 0; b < skeleton.bones.size(); ++b) {
+        for (size_t b = 0; b < skeleton.joints.size(); ++b) {
             if (offsets[b] == offsets[b + 1])
                 continue; // bones without dofs have no line in AMC files
-            out += skeleton.bones[b].name;
+            out += skeleton.joints[b].name;
             for (int c = offsets[b]; c < offsets[b + 1]; ++c) {
                 out += ' ';
                 appendShortest(out, values[size_t(c)]);
@@ -71,8 +74,8 @@ void AmcWriter::write(const std::filesystem::path& path, const Clip& clip, int f
 
 void AmcWriter::copyAsf(const std::filesystem::path& asfDestination, const Clip& clip, const WriteOptions& options)
 {
-    if (!clip.asfPath.empty()) {
-        std::ifstream in(clip.asfPath, std::ios::binary);
+    if (!clip.skeletonPath.empty()) {
+        std::ifstream in(clip.skeletonPath, std::ios::binary);
         if (in) {
             std::ostringstream bytes;
             bytes << in.rdbuf();

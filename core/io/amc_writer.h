@@ -24,7 +24,7 @@ public:
     static void write(const std::filesystem::path& path, const Clip& clip, int firstRow, int lastRow,
                       const WriteOptions& options = {});
 
-    /// Puts the clip's skeleton beside an exported AMC: a byte copy of clip.asfPath when that
+    /// Puts the clip's skeleton beside an exported AMC: a byte copy of clip.skeletonPath when that
     /// file can be read, otherwise an ASF written from clip.skeleton (AsfWriter).
     static void copyAsf(const std::filesystem::path& asfDestination, const Clip& clip,
                         const WriteOptions& options = {});

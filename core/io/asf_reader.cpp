@@ -4,12 +4,14 @@
 #include "core/io/parse_error.h"
 #include "core/io/text_file.h"
 #include "core/io/text_scanner.h"
+#include "core/skeleton/acclaim_skeleton.h"
 
 #include <glm/geometric.hpp>
 
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <queue>
 #include <unordered_map>
 
@@ -27,6 +29,8 @@ std::string folded(std::string_view name)
 }
 
 bool isKeyword(std::string_view token) { return !token.empty() && token.front() == ':'; }
+
+using ParsedBone = AcclaimBoneDefinition;
 
 // One `parent child...` entry of :hierarchy, kept until all bones are known.
 struct HierarchyName {
@@ -56,7 +60,7 @@ private:
     void parseBonedata();
     void parseBone(int beginLine);
     void parseHierarchy();
-    void parseLimits(Bone& bone);
+    void parseLimits(ParsedBone& bone);
     void build();
 
     AxisOrder parseAxisOrder(std::string_view token);
@@ -70,10 +74,12 @@ private:
 
     TextScanner m_scanner;
     std::string m_path;
+    std::string m_name;
+    AcclaimSkeleton m_acclaim;
     Skeleton m_skeleton;
     bool m_haveRoot = false;
     bool m_haveHierarchy = false;
-    std::vector<Bone> m_fileBones; // [0] is the root, then bones in file order
+    std::vector<ParsedBone> m_fileBones; // [0] is the root, then bones in file order
     std::vector<int> m_boneLines;  // line of each bone's `begin`
     std::unordered_map<std::string, int> m_byName; // folded name -> index into m_fileBones
     std::vector<HierarchyLine> m_hierarchy;
@@ -121,7 +127,7 @@ AxisOrder AsfParser::parseAxisOrder(std::string_view token)
 
 Skeleton AsfParser::run()
 {
-    Bone root;
+    ParsedBone root;
     root.name = "root";
     m_fileBones.push_back(root);
     m_boneLines.push_back(0);
@@ -135,9 +141,9 @@ Skeleton AsfParser::run()
                            token);
         const std::string_view keyword = token.substr(1);
         if (equalsIgnoringCase(keyword, "version")) {
-            m_skeleton.version = std::string(m_scanner.restOfLine());
+            m_acclaim.version = std::string(m_scanner.restOfLine());
         } else if (equalsIgnoringCase(keyword, "name")) {
-            m_skeleton.name = std::string(m_scanner.restOfLine());
+            m_name = std::string(m_scanner.restOfLine());
         } else if (equalsIgnoringCase(keyword, "units")) {
             parseUnits();
         } else if (equalsIgnoringCase(keyword, "documentation")) {
@@ -173,21 +179,21 @@ void AsfParser::parseUnits()
         while (!m_scanner.lineDone()) {
             const std::string_view item = m_scanner.nextToken();
             if (equalsIgnoringCase(item, "mass")) {
-                m_skeleton.mass = m_scanner.nextDouble("units mass");
+                m_acclaim.mass = m_scanner.nextDouble("units mass");
             } else if (equalsIgnoringCase(item, "length")) {
                 const std::string_view value = m_scanner.nextToken();
                 const double length = m_scanner.toDouble(value.empty() ? item : value, "units length");
                 if (!(length > 0.0))
                     m_scanner.fail("units length must be positive, found " + TextScanner::quote(value), value);
-                m_skeleton.lengthScale = length;
+                m_acclaim.lengthScale = length;
             } else if (equalsIgnoringCase(item, "angle")) {
                 const std::string_view unit = m_scanner.nextToken();
                 if (equalsIgnoringCase(unit, "deg") || equalsIgnoringCase(unit, "degree")
                     || equalsIgnoringCase(unit, "degrees"))
-                    m_skeleton.asfAnglesInDegrees = true;
+                    m_acclaim.anglesInDegrees = true;
                 else if (equalsIgnoringCase(unit, "rad") || equalsIgnoringCase(unit, "radian")
                          || equalsIgnoringCase(unit, "radians"))
-                    m_skeleton.asfAnglesInDegrees = false;
+                    m_acclaim.anglesInDegrees = false;
                 else
                     m_scanner.fail("expected 'deg' or 'rad' after 'angle', found " + TextScanner::quote(unit),
                                    unit.empty() ? item : unit);
@@ -222,13 +228,13 @@ void AsfParser::parseDocumentation()
     }
     while (!text.empty() && text.back() == '\n')
         text.pop_back();
-    m_skeleton.documentation = std::move(text);
+    m_acclaim.documentation = std::move(text);
 }
 
 void AsfParser::parseRoot()
 {
     m_haveRoot = true;
-    Bone& root = m_fileBones[0];
+    ParsedBone& root = m_fileBones[0];
     while (nextSectionLine()) {
         const std::string_view item = m_scanner.nextToken();
         if (equalsIgnoringCase(item, "order")) {
@@ -247,11 +253,11 @@ void AsfParser::parseRoot()
             }
         } else if (equalsIgnoringCase(item, "axis")) {
             const std::string_view order = m_scanner.nextToken();
-            m_skeleton.rootAxisOrder = parseAxisOrder(order.empty() ? item : order);
+            m_acclaim.rootAxisOrder = parseAxisOrder(order.empty() ? item : order);
         } else if (equalsIgnoringCase(item, "position")) {
-            m_skeleton.rootPosition = nextVec3("root position");
+            m_acclaim.rootPosition = nextVec3("root position");
         } else if (equalsIgnoringCase(item, "orientation")) {
-            m_skeleton.rootOrientation = nextVec3("root orientation");
+            m_acclaim.rootOrientation = nextVec3("root orientation");
         } else {
             m_scanner.fail("unknown :root item " + TextScanner::quote(item)
                                + "; expected order, axis, position or orientation",
@@ -276,7 +282,7 @@ void AsfParser::parseBonedata()
 
 void AsfParser::parseBone(int beginLine)
 {
-    Bone bone;
+    ParsedBone bone;
     bool haveName = false, haveDirection = false, haveLength = false;
     for (;;) {
         if (!nextSectionLine())
@@ -290,7 +296,7 @@ void AsfParser::parseBone(int beginLine)
                                + "; expected 'end' first",
                            item);
         if (equalsIgnoringCase(item, "id")) {
-            bone.id = m_scanner.nextInt("bone id");
+            bone.bone.id = m_scanner.nextInt("bone id");
         } else if (equalsIgnoringCase(item, "name")) {
             const std::string_view name = m_scanner.nextToken();
             if (name.empty())
@@ -306,23 +312,23 @@ void AsfParser::parseBone(int beginLine)
             bone.name = std::string(name);
             haveName = true;
         } else if (equalsIgnoringCase(item, "direction")) {
-            bone.direction = nextVec3("bone direction");
-            const double norm = glm::length(bone.direction);
+            bone.bone.direction = nextVec3("bone direction");
+            const double norm = glm::length(bone.bone.direction);
             if (!(norm > 1e-12))
                 m_scanner.fail("zero-length direction; expected a non-zero vector", item);
             if (std::abs(norm - 1.0) > 1e-6)
-                bone.direction /= norm;
+                bone.bone.direction /= norm;
             haveDirection = true;
         } else if (equalsIgnoringCase(item, "length")) {
             const std::string_view value = m_scanner.nextToken();
-            bone.length = m_scanner.toDouble(value.empty() ? item : value, "bone length");
-            if (bone.length < 0.0)
+            bone.bone.length = m_scanner.toDouble(value.empty() ? item : value, "bone length");
+            if (bone.bone.length < 0.0)
                 m_scanner.fail("negative bone length " + TextScanner::quote(value) + "; expected >= 0", value);
             haveLength = true;
         } else if (equalsIgnoringCase(item, "axis")) {
-            bone.axis = nextVec3("bone axis");
+            bone.bone.axis = nextVec3("bone axis");
             const std::string_view order = m_scanner.nextToken();
-            bone.axisOrder = order.empty() ? AxisOrder{0, 1, 2} : parseAxisOrder(order);
+            bone.bone.axisOrder = order.empty() ? AxisOrder{0, 1, 2} : parseAxisOrder(order);
         } else if (equalsIgnoringCase(item, "dof")) {
             bone.dofs.clear();
             while (!m_scanner.lineDone()) {
@@ -359,13 +365,13 @@ void AsfParser::parseBone(int beginLine)
         failAt(beginLine, 0, label + " has no 'direction'");
     if (!haveLength)
         failAt(beginLine, 0, label + " has no 'length'");
-    if (!bone.limits.empty() && bone.limits.size() != bone.dofs.size())
+    if (!bone.bone.limits.empty() && bone.bone.limits.size() != bone.dofs.size())
         failAt(beginLine, 0, label + " has 'limits' for a different number of dofs than its 'dof' line");
     m_fileBones.push_back(std::move(bone));
     m_boneLines.push_back(beginLine);
 }
 
-void AsfParser::parseLimits(Bone& bone)
+void AsfParser::parseLimits(ParsedBone& bone)
 {
     if (bone.dofs.empty())
         m_scanner.fail("'limits' before 'dof'; expected the dof line first");
@@ -376,7 +382,7 @@ void AsfParser::parseLimits(Bone& bone)
             return -std::numeric_limits<double>::infinity();
         return m_scanner.toDouble(token, "limit", 1e9);
     };
-    bone.limits.clear();
+    bone.bone.limits.clear();
     // (min max) pairs, one per dof, spanning lines.
     for (size_t i = 0; i < bone.dofs.size(); ++i) {
         double pair[2];
@@ -395,7 +401,7 @@ void AsfParser::parseLimits(Bone& bone)
             }
             value = limitValue(m_scanner.nextToken());
         }
-        bone.limits.emplace_back(pair[0], pair[1]);
+        bone.bone.limits.emplace_back(pair[0], pair[1]);
     }
 }
 
@@ -518,12 +524,14 @@ void AsfParser::build()
     std::vector<int> newIndex(n, -1);
     for (size_t i = 0; i < n; ++i)
         newIndex[size_t(order[i])] = int(i);
-    m_skeleton.bones.reserve(n);
+    std::vector<ParsedBone> bones;
+    bones.reserve(n);
     for (int old : order) {
-        Bone bone = std::move(m_fileBones[size_t(old)]);
+        ParsedBone bone = std::move(m_fileBones[size_t(old)]);
         bone.parent = old == 0 ? -1 : newIndex[size_t(parentOf[size_t(old)])];
-        m_skeleton.bones.push_back(std::move(bone));
+        bones.push_back(std::move(bone));
     }
+    m_skeleton = skeletonFromAcclaim(m_name, m_acclaim, std::move(bones));
 }
 
 } // namespace

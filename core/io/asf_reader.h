@@ -13,7 +13,7 @@ namespace motioncuts {
 /// `:hierarchy` (and `:skin`, ignored). Keywords and names are case-insensitive; `#` comments,
 /// CRLF/LF, tabs, blank lines and a UTF-8 BOM are accepted.
 ///
-/// The result follows the Skeleton conventions: bones[0] is the root (name "root", dofs = the
+/// The result is the neutral Skeleton (skeletonFromAcclaim): joints[0] is the root (name "root", channels = the
 /// `:root order`), the other bones in topological order (the file order when it already is one,
 /// otherwise the smallest reordering of it), lengths in file units, angles in the ASF's unit.
 /// Directions are normalised only when the file's are not unit length (to 1e-6).

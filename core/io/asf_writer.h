@@ -9,9 +9,10 @@
 
 namespace motioncuts {
 
-/// Writes a Skeleton as an Acclaim ASF file (version 1.10 layout, as CMU files).
+/// Writes a Skeleton read from an ASF (Skeleton::acclaim set) as an Acclaim ASF file (version
+/// 1.10 layout, as CMU files); other skeletons are refused with std::invalid_argument.
 /// Values keep the skeleton's own units (`:units length/angle` from the Skeleton) and are
-/// printed with the shortest text that reads back exactly. Bone::axis is written as its
+/// printed with the shortest text that reads back exactly. AcclaimBone::axis is written as its
 /// X, Y, Z angles followed by the axisOrder letters.
 class AsfWriter {
 public:

@@ -10,30 +10,33 @@ namespace motioncuts {
 
 /// Length unit of a written BVH file.
 enum class BvhLengthUnit {
+    Source,      ///< a BVH clip's own unit; Acclaim clips (inches / `length`) are written in metres
     Metres,      ///< 1 BVH unit = 1 m: Blender's importer at scale 1.0 gives true size
     Centimetres, ///< 1 BVH unit = 1 cm (MotionBuilder, many game tools)
 };
 
 struct BvhWriteOptions {
     bool overwrite = false; ///< see WriteOptions
-    BvhLengthUnit unit = BvhLengthUnit::Metres;
+    BvhLengthUnit unit = BvhLengthUnit::Source;
 };
 
-/// Writes (a range of) a clip as a BVH file whose playback reproduces the Acclaim forward
-/// kinematics (ForwardKinematics) exactly, up to the printed precision.
+/// Writes (a range of) a clip as a BVH file whose playback reproduces ForwardKinematics
+/// exactly, up to the printed precision.
 ///
-/// Layout: one BVH joint per Acclaim bone, placed at the bone's start (its parent's end);
-/// its OFFSET is the parent bone's rest vector direction * length (ASF length units
-/// converted to the chosen unit), leaf bones get an End Site at their own end. The root has
-/// OFFSET 0 and six channels `Xposition Yposition Zposition Zrotation Xrotation Yrotation`
-/// holding the absolute root position (so players that add the OFFSET and players that do
-/// not agree); every other joint has `Zrotation Xrotation Yrotation`. The rotation of a
-/// joint is the bone's Acclaim local rotation C * M * C^-1 (the BVH rest pose has every
-/// joint frame aligned with the world, as an Acclaim rest pose), as ZXY Euler angles in
-/// degrees: R = Rz * Rx * Ry on column vectors, the BVH (and Blender importer) reading of
-/// the channel order. Angles are unwrapped to stay continuous from frame to frame.
-/// `Frame Time` is 1 / motion.fps. Y is up, as in CMU data. The Acclaim `l` (stretch) dof
-/// and non-root translation dofs cannot be expressed and are ignored.
+/// A clip read from a BVH keeps its layout: hierarchy, joint names, OFFSETs, End Sites,
+/// channel lists and rotation orders as read, values as read (lengths converted when another
+/// unit is asked for).
+///
+/// An Acclaim clip is converted: one BVH joint per Joint (an Acclaim bone, placed at the
+/// bone's start) with its rest offset, leaf bones with their End Site. The root has OFFSET 0
+/// and six channels `Xposition Yposition Zposition Zrotation Xrotation Yrotation` holding the
+/// absolute root position (so players that add the OFFSET and players that do not agree);
+/// every other joint has `Zrotation Xrotation Yrotation`. A joint's rotation is its local
+/// rotation C * M * C^-1 (the BVH rest pose has every joint frame aligned with the world, as
+/// an Acclaim rest pose) as ZXY Euler angles in degrees: R = Rz * Rx * Ry on column vectors,
+/// the BVH (and Blender importer) reading of the channel order. Angles are unwrapped to stay
+/// continuous from frame to frame. The Acclaim `l` (stretch) dof and non-root translation dofs
+/// cannot be expressed and are ignored. `Frame Time` is 1 / motion.fps; Y is up.
 class BvhWriter {
 public:
     /// Text of rows firstRow..lastRow (0-based motion rows, inclusive).

@@ -2,10 +2,12 @@
 #include "core/io/clip_loader.h"
 
 #include "core/io/asf_reader.h"
+#include "core/io/bvh_reader.h"
 #include "core/io/parse_error.h"
 #include "core/io/text_scanner.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 namespace motioncuts {
 
@@ -42,17 +44,42 @@ std::string findAsfFor(const std::string& amcPath)
     return asfCount == 1 ? only : std::string();
 }
 
+bool isBvhPath(const std::string& path)
+{
+    return equalsIgnoringCase(std::filesystem::path(path).extension().string(), ".bvh");
+}
+
+Clip loadClip(const std::string& path, const ClipLoadOptions& options)
+{
+    if (options.metresPerUnit && !(*options.metresPerUnit > 0.0))
+        throw std::invalid_argument("the length unit must be positive");
+    if (isBvhPath(path)) {
+        BvhReadOptions bvh;
+        bvh.metresPerUnit = options.metresPerUnit;
+        bvh.up = options.up;
+        return BvhReader::readFile(path, bvh);
+    }
+    AmcReadOptions amc;
+    amc.fps = options.amcFps;
+    Clip clip = loadClip(path, options.skeletonPath, amc);
+    if (options.metresPerUnit)
+        clip.skeleton.metresPerUnit = *options.metresPerUnit;
+    if (options.up)
+        clip.skeleton.up = *options.up;
+    return clip;
+}
+
 Clip loadClip(const std::string& amcPath, const std::string& asfPath, const AmcReadOptions& options)
 {
     Clip clip;
-    clip.amcPath = amcPath;
-    clip.asfPath = asfPath.empty() ? findAsfFor(amcPath) : asfPath;
-    if (clip.asfPath.empty()) {
+    clip.motionPath = amcPath;
+    clip.skeletonPath = asfPath.empty() ? findAsfFor(amcPath) : asfPath;
+    if (clip.skeletonPath.empty()) {
         if (!std::filesystem::exists(amcPath))
             throw ParseError(amcPath, 0, 0, "cannot open file: no such file");
         throw ParseError(amcPath, 0, 0, "no ASF found beside " + amcPath + "; pass --asf");
     }
-    clip.skeleton = AsfReader::readFile(clip.asfPath);
+    clip.skeleton = AsfReader::readFile(clip.skeletonPath);
     clip.motion = AmcReader::readFile(amcPath, clip.skeleton, options);
     return clip;
 }

@@ -4,6 +4,7 @@
 #include "core/io/amc_reader.h"
 #include "core/skeleton/clip.h"
 
+#include <optional>
 #include <string>
 
 namespace motioncuts {
@@ -12,6 +13,20 @@ namespace motioncuts {
 /// before the first '_', extension matched case-insensitively) when it exists; otherwise the
 /// only .asf in the same folder; "" when there is none, or several and none matches.
 std::string findAsfFor(const std::string& amcPath);
+
+/// How to open a clip of any supported format.
+struct ClipLoadOptions {
+    std::string skeletonPath;            ///< an AMC's ASF; found beside it when empty; unused for BVH
+    double amcFps = 120.0;               ///< AMC files do not store their rate (CMU: 120)
+    std::optional<double> metresPerUnit; ///< overrides the file's unit (or a BVH's guessed one)
+    std::optional<UpAxis> up;            ///< overrides the up axis (Y for Acclaim, detected for BVH)
+};
+
+/// True when `path` names a BVH file (extension .bvh, any case).
+bool isBvhPath(const std::string& path);
+
+/// Opens `path` as BVH (isBvhPath) or as AMC with its ASF. Throws ParseError for any problem.
+Clip loadClip(const std::string& path, const ClipLoadOptions& options);
 
 /// Reads `amcPath` with its skeleton (`asfPath`, or findAsfFor(amcPath) when empty).
 /// Throws ParseError for any problem in either file, including

@@ -1,4 +1,4 @@
 # SPDX-License-Identifier: MIT
 motioncuts_core_library(skeleton
-  SOURCES channel.cpp skeleton.cpp forward_kinematics.cpp
+  SOURCES channel.cpp skeleton.cpp acclaim_skeleton.cpp forward_kinematics.cpp clip_conventions.cpp
   DEPENDS glm::glm)

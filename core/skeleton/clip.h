@@ -9,12 +9,12 @@
 
 namespace motioncuts {
 
-/// Raw AMC channel values: one row per frame, channels laid out in bone order and each
-/// bone's dofs in its ASF order (Skeleton::channelOffsets()). Values are exactly as read
-/// (file length units; angles in degrees unless `anglesInDegrees` is false).
+/// Raw channel values: one row per frame, channels laid out in joint order and each joint's
+/// channels in its file order (Skeleton::channelOffsets()). Values are exactly as read (file
+/// length units; angles in degrees unless `anglesInDegrees` is false).
 struct Motion {
-    int firstFrame = 1;          ///< source frame number of row 0 (CMU clips may start at 700)
-    double fps = 120.0;          ///< frames per second; not stored in AMC files
+    int firstFrame = 1;          ///< source frame number of row 0 (CMU AMC clips may start at 700; BVH: 1)
+    double fps = 120.0;          ///< frames per second (BVH `Frame Time`; not stored in AMC files)
     bool anglesInDegrees = true; ///< :DEGREES (default) or :RADIANS
     int channelCount = 0;
     std::vector<double> values;  ///< frameCount() * channelCount, row-major
@@ -29,12 +29,16 @@ struct Motion {
     double durationSeconds() const { return frameCount() / fps; }
 };
 
+/// The file format a clip was read from.
+enum class ClipFormat { Acclaim, Bvh };
+
 /// A skeleton and its motion, with where they came from.
 struct Clip {
     Skeleton skeleton;
     Motion motion;
-    std::string asfPath;
-    std::string amcPath;
+    ClipFormat format = ClipFormat::Acclaim;
+    std::string skeletonPath; ///< the ASF of an Acclaim clip; empty for a BVH clip (one file)
+    std::string motionPath;   ///< the AMC or BVH file
 };
 
 } // namespace motioncuts

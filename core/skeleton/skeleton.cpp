@@ -17,10 +17,10 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b)
 }
 } // namespace
 
-int Skeleton::findBone(std::string_view boneName) const
+int Skeleton::findJoint(std::string_view jointName) const
 {
-    for (size_t i = 0; i < bones.size(); ++i)
-        if (equalsIgnoringCase(bones[i].name, boneName))
+    for (size_t i = 0; i < joints.size(); ++i)
+        if (equalsIgnoringCase(joints[i].name, jointName))
             return int(i);
     return -1;
 }
@@ -28,22 +28,38 @@ int Skeleton::findBone(std::string_view boneName) const
 int Skeleton::channelCount() const
 {
     int count = 0;
-    for (const Bone& bone : bones)
-        count += int(bone.dofs.size());
+    for (const Joint& joint : joints)
+        count += int(joint.channels.size());
     return count;
 }
 
 std::vector<int> Skeleton::channelOffsets() const
 {
     std::vector<int> offsets;
-    offsets.reserve(bones.size() + 1);
+    offsets.reserve(joints.size() + 1);
     int offset = 0;
-    for (const Bone& bone : bones) {
+    for (const Joint& joint : joints) {
         offsets.push_back(offset);
-        offset += int(bone.dofs.size());
+        offset += int(joint.channels.size());
     }
     offsets.push_back(offset);
     return offsets;
+}
+
+bool Skeleton::isRootChain(int joint) const
+{
+    for (int j = rootJoint; j >= 0 && size_t(j) < joints.size(); j = joints[size_t(j)].parent)
+        if (j == joint)
+            return true;
+    return false;
+}
+
+int Skeleton::endSiteCount() const
+{
+    int count = 0;
+    for (const Joint& joint : joints)
+        count += joint.endSite ? 1 : 0;
+    return count;
 }
 
 } // namespace motioncuts

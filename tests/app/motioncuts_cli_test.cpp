@@ -92,7 +92,7 @@ TEST_F(CliTest, InfoDescribesACmuClip)
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_CONTAINS(r.out, "asf: " + test::sharedFile("cmu/86/86.asf").string());
     EXPECT_CONTAINS(r.out, "skeleton: " + clip.skeleton.name);
-    EXPECT_CONTAINS(r.out, "bones: " + std::to_string(clip.skeleton.bones.size()) + " ");
+    EXPECT_CONTAINS(r.out, "joints: " + std::to_string(clip.skeleton.joints.size()) + " ");
     EXPECT_CONTAINS(r.out, "dofs: 62\n");
     EXPECT_CONTAINS(r.out, "frames: 4579\n");
     EXPECT_CONTAINS(r.out, "first frame: 1\nlast frame: 4579\n");
@@ -136,7 +136,7 @@ TEST_F(CliTest, ExportAmcRangeWritesExactFramesAndTheAsf)
     const CliRun r = run("export " + quoted(path) + " --range 100:219 --out " + quoted(out));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     ASSERT_TRUE(fs::exists(out / "86_01_100-219.amc"));
-    EXPECT_EQ(readBytes(out / "86.asf"), readBytes(clip.asfPath));
+    EXPECT_EQ(readBytes(out / "86.asf"), readBytes(clip.skeletonPath));
 
     // The export reads back on its own (its ASF is found beside it) with the same values.
     const Clip part = loadClip((out / "86_01_100-219.amc").string());

@@ -18,4 +18,5 @@ endfunction()
 
 motioncuts_add_fuzzer(fuzz_asf_reader SOURCES fuzz_asf_reader.cpp LIBS motioncuts::core_io)
 motioncuts_add_fuzzer(fuzz_amc_reader SOURCES fuzz_amc_reader.cpp LIBS motioncuts::core_io)
+motioncuts_add_fuzzer(fuzz_bvh_reader SOURCES fuzz_bvh_reader.cpp LIBS motioncuts::core_io)
 motioncuts_add_fuzzer(fuzz_ground_truth_reader SOURCES fuzz_ground_truth_reader.cpp LIBS motioncuts::core_io)

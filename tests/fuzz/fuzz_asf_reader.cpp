@@ -17,17 +17,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const motioncuts::Skeleton skeleton = motioncuts::AsfReader::parse(text, "fuzz.asf");
         // Invariants every consumer relies on.
-        if (skeleton.bones.empty() || skeleton.bones[0].name != "root" || skeleton.bones[0].parent != -1)
+        if (skeleton.joints.empty() || skeleton.joints[0].name != "root" || skeleton.joints[0].parent != -1)
             std::abort();
-        for (std::size_t i = 1; i < skeleton.bones.size(); ++i) {
-            const motioncuts::Bone& bone = skeleton.bones[i];
-            if (bone.parent < 0 || bone.parent >= int(i) || !(bone.length >= 0.0))
+        for (std::size_t i = 1; i < skeleton.joints.size(); ++i) {
+            const motioncuts::Joint& joint = skeleton.joints[i];
+            if (!joint.acclaim)
+                std::abort();
+            const motioncuts::AcclaimBone& bone = *joint.acclaim;
+            if (joint.parent < 0 || joint.parent >= int(i) || !(bone.length >= 0.0))
                 std::abort();
             if (!(std::abs(bone.direction.x) + std::abs(bone.direction.y) + std::abs(bone.direction.z) > 0.0))
                 std::abort();
-            if (!bone.limits.empty() && bone.limits.size() != bone.dofs.size())
+            if (!bone.limits.empty() && bone.limits.size() != joint.channels.size())
                 std::abort();
-            if (skeleton.findBone(bone.name) != int(i))
+            if (skeleton.findJoint(joint.name) != int(i))
                 std::abort(); // names must be unique, case-insensitively
         }
     } catch (const motioncuts::ParseError&) {

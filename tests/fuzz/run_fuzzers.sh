@@ -28,17 +28,19 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DMOTIONCUTS_BUILD_UI=OFF -DMOTIONCUTS_BUILD_BENCHMARKS=OFF -DMOTIONCUTS_BUILD_FUZZERS=ON >"$build.configure.log" 2>&1 \
     || { cat "$build.configure.log" >&2; exit 2; }
 
-targets=(fuzz_asf_reader fuzz_amc_reader fuzz_ground_truth_reader)
+targets=(fuzz_asf_reader fuzz_amc_reader fuzz_bvh_reader fuzz_ground_truth_reader)
 cmake --build "$build" --target "${targets[@]}" -j"$jobs"
 
 declare -A seedDirs=(
     [fuzz_asf_reader]="$seeds/asf $seeds/broken"
     [fuzz_amc_reader]="$seeds/amc $seeds/broken"
+    [fuzz_bvh_reader]="$seeds/bvh $seeds/broken"
     [fuzz_ground_truth_reader]="$seeds/groundtruth $seeds/broken"
 )
 declare -A dicts=(
     [fuzz_asf_reader]=asf.dict
     [fuzz_amc_reader]=amc.dict
+    [fuzz_bvh_reader]=bvh.dict
     [fuzz_ground_truth_reader]=ground_truth.dict
 )
 

@@ -7,3 +7,5 @@ motioncuts_add_test(solver_comparison_test SOURCES solver_comparison_test.cpp
   LIBS motioncuts::core_engine motioncuts::core_io)
 motioncuts_add_test(paper_targets_test SOURCES paper_targets_test.cpp
   LIBS motioncuts::core_engine motioncuts::core_eval motioncuts::core_io)
+motioncuts_add_test(format_neutral_segmentation_test SOURCES format_neutral_segmentation_test.cpp
+  LIBS motioncuts::core_engine motioncuts::core_io)

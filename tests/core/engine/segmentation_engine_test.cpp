@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/engine/segmentation_engine.h"
 
+#include "core/skeleton/acclaim_skeleton.h"
+
 #include "core/engine/memory_estimate.h"
 #include "core/features/feature_extractor.h"
 #include "core/graph/frame_similarity.h"
@@ -32,34 +34,31 @@ constexpr FeatureSet kAllFeatureSets[] = {FeatureSet::RootDistances, FeatureSet:
 std::shared_ptr<Clip> makeClip(int frames, double fps, bool moving = true, int framesPerBehaviour = 90)
 {
     auto clip = std::make_shared<Clip>();
-    Skeleton& s = clip->skeleton;
-    s.lengthScale = 0.0254; // one metre per file unit
-    Bone root;
-    root.name = "root";
-    root.dofs = {Channel::TX, Channel::TY, Channel::TZ, Channel::RX, Channel::RY, Channel::RZ};
-    s.bones.push_back(root);
-    Bone upper;
-    upper.name = "upper";
-    upper.id = 1;
-    upper.parent = 0;
-    upper.direction = {0.0, 1.0, 0.0};
-    upper.length = 0.5;
-    upper.dofs = {Channel::RX, Channel::RY, Channel::RZ};
-    s.bones.push_back(upper);
-    Bone lower = upper;
-    lower.name = "lower";
-    lower.id = 2;
-    lower.direction = {0.0, -1.0, 0.0};
-    lower.dofs = {Channel::RX, Channel::RZ};
-    s.bones.push_back(lower);
-    Bone tip = upper;
-    tip.name = "tip";
-    tip.id = 3;
-    tip.parent = 1;
-    tip.direction = {1.0, 0.0, 0.0};
-    tip.length = 0.3;
-    tip.dofs = {Channel::RX, Channel::RZ};
-    s.bones.push_back(tip);
+    AcclaimSkeleton acclaim;
+    acclaim.lengthScale = 0.0254; // one metre per file unit
+    std::vector<AcclaimBoneDefinition> bones(4);
+    bones[0].name = "root";
+    bones[0].dofs = {Channel::TX, Channel::TY, Channel::TZ, Channel::RX, Channel::RY, Channel::RZ};
+    bones[1].name = "upper";
+    bones[1].bone.id = 1;
+    bones[1].parent = 0;
+    bones[1].bone.direction = {0.0, 1.0, 0.0};
+    bones[1].bone.length = 0.5;
+    bones[1].dofs = {Channel::RX, Channel::RY, Channel::RZ};
+    bones[2] = bones[1];
+    bones[2].name = "lower";
+    bones[2].bone.id = 2;
+    bones[2].bone.direction = {0.0, -1.0, 0.0};
+    bones[2].dofs = {Channel::RX, Channel::RZ};
+    bones[3] = bones[1];
+    bones[3].name = "tip";
+    bones[3].bone.id = 3;
+    bones[3].parent = 1;
+    bones[3].bone.direction = {1.0, 0.0, 0.0};
+    bones[3].bone.length = 0.3;
+    bones[3].dofs = {Channel::RX, Channel::RZ};
+    clip->skeleton = skeletonFromAcclaim("", acclaim, std::move(bones));
+    const Skeleton& s = clip->skeleton;
 
     Motion& m = clip->motion;
     m.firstFrame = 1;

@@ -26,7 +26,7 @@ std::vector<Clip> subject02(const std::vector<std::string>& trials)
 std::vector<std::vector<glm::dvec3>> jointPositions(const Clip& clip)
 {
     const ForwardKinematics fk(clip.skeleton);
-    std::vector<std::vector<glm::dvec3>> out(size_t(clip.motion.frameCount()), std::vector<glm::dvec3>(size_t(fk.boneCount())));
+    std::vector<std::vector<glm::dvec3>> out(size_t(clip.motion.frameCount()), std::vector<glm::dvec3>(size_t(fk.jointCount())));
     for (int r = 0; r < clip.motion.frameCount(); ++r)
         fk.computeFrame(clip.motion.frame(r), clip.motion.anglesInDegrees, out[size_t(r)]);
     return out;
@@ -84,7 +84,7 @@ TEST(SpliceBuilder, LengthAndJunctionCuts)
     const int source = copied - start1;
     const auto spliced = splice.clip.motion.frame(copied);
     const auto original = clips[1].motion.frame(source);
-    const int rootChannels = int(clips[1].skeleton.bones[0].dofs.size());
+    const int rootChannels = int(clips[1].skeleton.joints[0].channels.size());
     for (size_t ch = size_t(rootChannels); ch < spliced.size(); ++ch)
         EXPECT_NEAR(std::remainder(spliced[ch] - original[ch], 360.0), 0.0, 1e-9) << "channel " << ch;
 }

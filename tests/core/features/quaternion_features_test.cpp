@@ -21,25 +21,25 @@ Clip makeClip(int frames)
 {
     Clip clip;
     Skeleton& s = clip.skeleton;
-    Bone root;
+    Joint root;
     root.name = "root";
-    root.dofs = {Channel::TX, Channel::TY, Channel::TZ, Channel::RX, Channel::RY, Channel::RZ};
-    Bone arm;
+    root.channels = {Channel::TX, Channel::TY, Channel::TZ, Channel::RX, Channel::RY, Channel::RZ};
+    Joint arm;
     arm.name = "arm";
     arm.parent = 0;
-    arm.dofs = {Channel::RX, Channel::RY};
-    Bone hip;
+    arm.channels = {Channel::RX, Channel::RY};
+    Joint hip;
     hip.name = "hip";
     hip.parent = 0;
-    Bone hand;
+    Joint hand;
     hand.name = "hand";
     hand.parent = 1;
-    hand.dofs = {Channel::RZ, Channel::RX};
-    Bone stretch;
+    hand.channels = {Channel::RZ, Channel::RX};
+    Joint stretch;
     stretch.name = "stretch";
     stretch.parent = 3;
-    stretch.dofs = {Channel::Length};
-    s.bones = {root, arm, hip, hand, stretch};
+    stretch.channels = {Channel::Length};
+    s.joints = {root, arm, hip, hand, stretch};
     clip.motion.fps = 120.0;
     clip.motion.channelCount = s.channelCount(); // 6 + 2 + 0 + 2 + 1
     clip.motion.values.assign(size_t(frames) * size_t(clip.motion.channelCount), 0.0);
@@ -189,8 +189,8 @@ TEST(QuaternionFeatures, RealCmuClipAt30Fps)
     const Clip clip = loadClip(amc.string(), asf.string(), AmcReadOptions{120.0});
     ASSERT_EQ(clip.motion.frameCount(), 4579);
     int rotatedBones = 0;
-    for (const Bone& bone : clip.skeleton.bones)
-        rotatedBones += std::any_of(bone.dofs.begin(), bone.dofs.end(), isRotation) ? 1 : 0;
+    for (const Joint& bone : clip.skeleton.joints)
+        rotatedBones += std::any_of(bone.channels.begin(), bone.channels.end(), isRotation) ? 1 : 0;
 
     const FeatureMatrix f = quaternionFeatures(clip, 30.0);
     EXPECT_EQ(f.dimension(), 4 * rotatedBones);

@@ -4,6 +4,7 @@ motioncuts_add_test(text_file_test SOURCES text_file_test.cpp LIBS motioncuts::c
 motioncuts_add_test(text_scanner_test SOURCES text_scanner_test.cpp LIBS motioncuts::core_io)
 motioncuts_add_test(asf_reader_test SOURCES asf_reader_test.cpp LIBS motioncuts::core_io)
 motioncuts_add_test(amc_reader_test SOURCES amc_reader_test.cpp LIBS motioncuts::core_io)
+motioncuts_add_test(bvh_reader_test SOURCES bvh_reader_test.cpp LIBS motioncuts::core_io Eigen3::Eigen)
 motioncuts_add_test(clip_loader_test SOURCES clip_loader_test.cpp LIBS motioncuts::core_io)
 motioncuts_add_test(ground_truth_reader_test SOURCES ground_truth_reader_test.cpp LIBS motioncuts::core_io)
 # The broken-file corpus (tests/data/broken/EXPECTED.tsv) exercises all the readers above.

@@ -27,7 +27,7 @@ Skeleton minimalSkeleton() { return AsfReader::readFile(fixture("asf/minimal.asf
 // Value of `bone`'s dof number `dof` in frame row `row`.
 double value(const Motion& m, const Skeleton& s, int row, const std::string& bone, int dof)
 {
-    const int index = s.findBone(bone);
+    const int index = s.findJoint(bone);
     EXPECT_GE(index, 0) << bone;
     return m.frame(row)[size_t(s.channelOffsets()[size_t(index)] + dof)];
 }
@@ -151,7 +151,7 @@ TEST(AmcReader, EveryValueOf86_01IsBitIdenticalToStrtod)
             ++row;
             continue;
         }
-        const int bone = s.findBone(first);
+        const int bone = s.findJoint(first);
         ASSERT_GE(bone, 0) << first;
         std::string number;
         for (int k = 0; fields >> number; ++k) {

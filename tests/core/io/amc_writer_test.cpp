@@ -121,7 +121,7 @@ TEST_F(AmcWriterTest, CopyAsfIsAByteCopy)
     if (!load("cmu/86/86_01.amc"))
         return;
     AmcWriter::copyAsf(m_dir / "86.asf", m_clip);
-    EXPECT_EQ(readBytes(m_dir / "86.asf"), readBytes(m_clip.asfPath));
+    EXPECT_EQ(readBytes(m_dir / "86.asf"), readBytes(m_clip.skeletonPath));
 }
 
 TEST_F(AmcWriterTest, WrittenAsfReadsBackToTheSameSkeleton)
@@ -129,25 +129,25 @@ TEST_F(AmcWriterTest, WrittenAsfReadsBackToTheSameSkeleton)
     if (!load("cmu/86/86_01.amc"))
         return;
     Clip withoutSource = m_clip;
-    withoutSource.asfPath.clear(); // forces AsfWriter
+    withoutSource.skeletonPath.clear(); // forces AsfWriter
     AmcWriter::copyAsf(m_dir / "written.asf", withoutSource);
     const Skeleton back = AsfReader::readFile((m_dir / "written.asf").string());
     const Skeleton& s = m_clip.skeleton;
     EXPECT_EQ(back.name, s.name);
-    EXPECT_EQ(back.lengthScale, s.lengthScale);
-    EXPECT_EQ(back.asfAnglesInDegrees, s.asfAnglesInDegrees);
-    EXPECT_EQ(back.rootAxisOrder, s.rootAxisOrder);
-    ASSERT_EQ(back.bones.size(), s.bones.size());
-    for (size_t b = 0; b < s.bones.size(); ++b) {
-        SCOPED_TRACE(s.bones[b].name);
-        EXPECT_EQ(back.bones[b].name, s.bones[b].name);
-        EXPECT_EQ(back.bones[b].parent, s.bones[b].parent);
-        EXPECT_EQ(back.bones[b].direction, s.bones[b].direction);
-        EXPECT_EQ(back.bones[b].length, s.bones[b].length);
-        EXPECT_EQ(back.bones[b].axis, s.bones[b].axis);
-        EXPECT_EQ(back.bones[b].axisOrder, s.bones[b].axisOrder);
-        EXPECT_EQ(back.bones[b].dofs, s.bones[b].dofs);
-        EXPECT_EQ(back.bones[b].limits, s.bones[b].limits);
+    EXPECT_EQ(back.acclaim->lengthScale, s.acclaim->lengthScale);
+    EXPECT_EQ(back.acclaim->anglesInDegrees, s.acclaim->anglesInDegrees);
+    EXPECT_EQ(back.acclaim->rootAxisOrder, s.acclaim->rootAxisOrder);
+    ASSERT_EQ(back.joints.size(), s.joints.size());
+    for (size_t b = 0; b < s.joints.size(); ++b) {
+        SCOPED_TRACE(s.joints[b].name);
+        EXPECT_EQ(back.joints[b].name, s.joints[b].name);
+        EXPECT_EQ(back.joints[b].parent, s.joints[b].parent);
+        EXPECT_EQ(back.joints[b].acclaim->direction, s.joints[b].acclaim->direction);
+        EXPECT_EQ(back.joints[b].acclaim->length, s.joints[b].acclaim->length);
+        EXPECT_EQ(back.joints[b].acclaim->axis, s.joints[b].acclaim->axis);
+        EXPECT_EQ(back.joints[b].acclaim->axisOrder, s.joints[b].acclaim->axisOrder);
+        EXPECT_EQ(back.joints[b].channels, s.joints[b].channels);
+        EXPECT_EQ(back.joints[b].acclaim->limits, s.joints[b].acclaim->limits);
     }
     // And the motion still reads against it.
     AmcWriter::write(m_dir / "written.amc", m_clip, 0, 9);

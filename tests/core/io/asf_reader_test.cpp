@@ -31,67 +31,67 @@ std::string errorOf(std::string_view text)
 TEST(AsfReader, ReadsMinimalFixture)
 {
     const Skeleton s = AsfReader::readFile(fixture("minimal.asf"));
-    EXPECT_EQ(s.version, "1.10");
+    EXPECT_EQ(s.acclaim->version, "1.10");
     EXPECT_EQ(s.name, "Minimal");
-    EXPECT_DOUBLE_EQ(s.lengthScale, 0.45);
-    EXPECT_TRUE(s.asfAnglesInDegrees);
-    EXPECT_EQ(s.documentation, "Hand-made for MotionCuts tests.\nSecond line of documentation.");
-    ASSERT_EQ(s.bones.size(), 5u);
-    EXPECT_EQ(s.bones[0].name, "root");
-    EXPECT_EQ(s.bones[0].parent, -1);
-    EXPECT_EQ(s.bones[0].length, 0.0);
-    ASSERT_EQ(s.bones[0].dofs.size(), 6u);
-    EXPECT_EQ(s.bones[0].dofs[0], Channel::TX);
-    EXPECT_EQ(s.bones[0].dofs[5], Channel::RZ);
+    EXPECT_DOUBLE_EQ(s.acclaim->lengthScale, 0.45);
+    EXPECT_TRUE(s.acclaim->anglesInDegrees);
+    EXPECT_EQ(s.acclaim->documentation, "Hand-made for MotionCuts tests.\nSecond line of documentation.");
+    ASSERT_EQ(s.joints.size(), 5u);
+    EXPECT_EQ(s.joints[0].name, "root");
+    EXPECT_EQ(s.joints[0].parent, -1);
+    EXPECT_EQ(s.joints[0].acclaim->length, 0.0);
+    ASSERT_EQ(s.joints[0].channels.size(), 6u);
+    EXPECT_EQ(s.joints[0].channels[0], Channel::TX);
+    EXPECT_EQ(s.joints[0].channels[5], Channel::RZ);
 
-    EXPECT_EQ(s.bones[1].name, "hip");
-    EXPECT_TRUE(s.bones[1].dofs.empty());
-    EXPECT_EQ(s.bones[1].parent, 0);
+    EXPECT_EQ(s.joints[1].name, "hip");
+    EXPECT_TRUE(s.joints[1].channels.empty());
+    EXPECT_EQ(s.joints[1].parent, 0);
 
-    const Bone& femur = s.bones[2];
+    const Joint& femur = s.joints[2];
     EXPECT_EQ(femur.name, "femur");
-    EXPECT_EQ(femur.id, 2);
+    EXPECT_EQ(femur.acclaim->id, 2);
     EXPECT_EQ(femur.parent, 1);
-    EXPECT_DOUBLE_EQ(femur.length, 7.5);
-    EXPECT_DOUBLE_EQ(femur.axis.z, 20.0);
-    ASSERT_EQ(femur.limits.size(), 3u);
-    EXPECT_DOUBLE_EQ(femur.limits[0].x, -160.0);
-    EXPECT_DOUBLE_EQ(femur.limits[2].y, 70.0);
+    EXPECT_DOUBLE_EQ(femur.acclaim->length, 7.5);
+    EXPECT_DOUBLE_EQ(femur.acclaim->axis.z, 20.0);
+    ASSERT_EQ(femur.acclaim->limits.size(), 3u);
+    EXPECT_DOUBLE_EQ(femur.acclaim->limits[0].x, -160.0);
+    EXPECT_DOUBLE_EQ(femur.acclaim->limits[2].y, 70.0);
 
-    const Bone& tibia = s.bones[3];
+    const Joint& tibia = s.joints[3];
     EXPECT_EQ(tibia.parent, 2);
-    ASSERT_EQ(tibia.dofs.size(), 2u);
-    EXPECT_EQ(tibia.dofs[1], Channel::Length);
-    EXPECT_DOUBLE_EQ(tibia.direction.x, 0.6);
-    EXPECT_DOUBLE_EQ(tibia.direction.y, -0.8);
-    ASSERT_EQ(tibia.limits.size(), 2u);
-    EXPECT_TRUE(std::isinf(tibia.limits[1].x) && tibia.limits[1].x < 0);
+    ASSERT_EQ(tibia.channels.size(), 2u);
+    EXPECT_EQ(tibia.channels[1], Channel::Length);
+    EXPECT_DOUBLE_EQ(tibia.acclaim->direction.x, 0.6);
+    EXPECT_DOUBLE_EQ(tibia.acclaim->direction.y, -0.8);
+    ASSERT_EQ(tibia.acclaim->limits.size(), 2u);
+    EXPECT_TRUE(std::isinf(tibia.acclaim->limits[1].x) && tibia.acclaim->limits[1].x < 0);
 
-    EXPECT_EQ(s.bones[4].name, "spine");
-    EXPECT_EQ(s.bones[4].parent, 0);
-    EXPECT_EQ(s.bones[4].dofs[0], Channel::RZ);
+    EXPECT_EQ(s.joints[4].name, "spine");
+    EXPECT_EQ(s.joints[4].parent, 0);
+    EXPECT_EQ(s.joints[4].channels[0], Channel::RZ);
     EXPECT_EQ(s.channelCount(), 13);
 }
 
 TEST(AsfReader, ReordersChildrenFirstFileAndHandlesBomCrLfTabsUpperCaseRadians)
 {
     const Skeleton s = AsfReader::readFile(fixture("unordered.asf"));
-    EXPECT_FALSE(s.asfAnglesInDegrees);
-    ASSERT_EQ(s.bones.size(), 4u);
-    EXPECT_EQ(s.bones[1].name, "Arm");
-    EXPECT_EQ(s.bones[2].name, "Forearm");
-    EXPECT_EQ(s.bones[3].name, "Hand");
-    for (size_t i = 1; i < s.bones.size(); ++i)
-        EXPECT_EQ(s.bones[i].parent, int(i) - 1);
-    EXPECT_EQ(s.bones[0].dofs[0], Channel::RX);
-    EXPECT_EQ(s.bones[0].dofs[3], Channel::TX);
-    EXPECT_EQ(s.rootAxisOrder, (AxisOrder{2, 1, 0}));
-    EXPECT_DOUBLE_EQ(s.rootPosition.z, 3.0);
-    EXPECT_DOUBLE_EQ(s.rootOrientation.y, 0.2);
-    EXPECT_EQ(s.bones[1].axisOrder, (AxisOrder{2, 0, 1}));
+    EXPECT_FALSE(s.acclaim->anglesInDegrees);
+    ASSERT_EQ(s.joints.size(), 4u);
+    EXPECT_EQ(s.joints[1].name, "Arm");
+    EXPECT_EQ(s.joints[2].name, "Forearm");
+    EXPECT_EQ(s.joints[3].name, "Hand");
+    for (size_t i = 1; i < s.joints.size(); ++i)
+        EXPECT_EQ(s.joints[i].parent, int(i) - 1);
+    EXPECT_EQ(s.joints[0].channels[0], Channel::RX);
+    EXPECT_EQ(s.joints[0].channels[3], Channel::TX);
+    EXPECT_EQ(s.acclaim->rootAxisOrder, (AxisOrder{2, 1, 0}));
+    EXPECT_DOUBLE_EQ(s.acclaim->rootPosition.z, 3.0);
+    EXPECT_DOUBLE_EQ(s.acclaim->rootOrientation.y, 0.2);
+    EXPECT_EQ(s.joints[1].acclaim->axisOrder, (AxisOrder{2, 0, 1}));
     // "DIRECTION 2 0 0" is not unit length: normalised.
-    EXPECT_DOUBLE_EQ(s.bones[3].direction.x, 1.0);
-    EXPECT_EQ(s.findBone("HAND"), 3);
+    EXPECT_DOUBLE_EQ(s.joints[3].acclaim->direction.x, 1.0);
+    EXPECT_EQ(s.findJoint("HAND"), 3);
 }
 
 TEST(AsfReader, ReadsCmuSubject86)
@@ -100,22 +100,22 @@ TEST(AsfReader, ReadsCmuSubject86)
     MOTIONCUTS_REQUIRE_SHARED(path);
     const Skeleton s = AsfReader::readFile(path.string());
     EXPECT_EQ(s.name, "VICON");
-    EXPECT_DOUBLE_EQ(s.lengthScale, 0.45);
-    ASSERT_EQ(s.bones.size(), 31u); // root + 30 bones
+    EXPECT_DOUBLE_EQ(s.acclaim->lengthScale, 0.45);
+    ASSERT_EQ(s.joints.size(), 31u); // root + 30 bones
     EXPECT_EQ(s.channelCount(), 62);
-    const int lhip = s.findBone("lhipjoint");
+    const int lhip = s.findJoint("lhipjoint");
     ASSERT_GT(lhip, 0);
-    EXPECT_TRUE(s.bones[size_t(lhip)].dofs.empty());
-    EXPECT_DOUBLE_EQ(s.bones[size_t(lhip)].length, 2.46425);
-    const int lfemur = s.findBone("lfemur");
+    EXPECT_TRUE(s.joints[size_t(lhip)].channels.empty());
+    EXPECT_DOUBLE_EQ(s.joints[size_t(lhip)].acclaim->length, 2.46425);
+    const int lfemur = s.findJoint("lfemur");
     ASSERT_GT(lfemur, 0);
-    EXPECT_EQ(s.bones[size_t(lfemur)].parent, lhip);
-    EXPECT_DOUBLE_EQ(s.bones[size_t(lfemur)].length, 7.95556);
-    EXPECT_DOUBLE_EQ(s.bones[size_t(lfemur)].limits[0].x, -160.0);
-    const int head = s.findBone("head");
-    EXPECT_EQ(s.bones[size_t(head)].parent, s.findBone("upperneck"));
-    for (size_t i = 1; i < s.bones.size(); ++i)
-        EXPECT_LT(s.bones[i].parent, int(i)) << s.bones[i].name;
+    EXPECT_EQ(s.joints[size_t(lfemur)].parent, lhip);
+    EXPECT_DOUBLE_EQ(s.joints[size_t(lfemur)].acclaim->length, 7.95556);
+    EXPECT_DOUBLE_EQ(s.joints[size_t(lfemur)].acclaim->limits[0].x, -160.0);
+    const int head = s.findJoint("head");
+    EXPECT_EQ(s.joints[size_t(head)].parent, s.findJoint("upperneck"));
+    for (size_t i = 1; i < s.joints.size(); ++i)
+        EXPECT_LT(s.joints[i].parent, int(i)) << s.joints[i].name;
 }
 
 TEST(AsfReader, ReadsEveryCmuSkeleton)
@@ -131,8 +131,8 @@ TEST(AsfReader, ReadsEveryCmuSkeleton)
             continue;
         SCOPED_TRACE(entry.path().string());
         const Skeleton s = AsfReader::readFile(entry.path().string());
-        EXPECT_EQ(s.bones.size(), 31u);
-        EXPECT_EQ(s.bones[0].dofs.size(), 6u);
+        EXPECT_EQ(s.joints.size(), 31u);
+        EXPECT_EQ(s.joints[0].channels.size(), 6u);
         ++count;
     }
     EXPECT_EQ(count, 7);
@@ -159,10 +159,10 @@ TEST(AsfReader, HierarchyTenThousandBonesDeepWorks)
     TempDir dir;
     const std::string path = dir.write("deep.asf", deepChain(kDepth));
     const Skeleton s = AsfReader::readFile(path);
-    ASSERT_EQ(s.bones.size(), size_t(kDepth) + 1);
+    ASSERT_EQ(s.joints.size(), size_t(kDepth) + 1);
     for (int i = 1; i <= kDepth; ++i) {
-        ASSERT_EQ(s.bones[size_t(i)].name, "b" + std::to_string(i - 1));
-        ASSERT_EQ(s.bones[size_t(i)].parent, i - 1);
+        ASSERT_EQ(s.joints[size_t(i)].name, "b" + std::to_string(i - 1));
+        ASSERT_EQ(s.joints[size_t(i)].parent, i - 1);
     }
 }
 
@@ -195,7 +195,7 @@ TEST(AsfReader, FiftyMegabyteLineIsRefused)
 TEST(AsfReader, RootOnlySkeletonIsValid)
 {
     const Skeleton s = AsfReader::parse(":root\n order TX TY TZ\n", "r.asf");
-    ASSERT_EQ(s.bones.size(), 1u);
+    ASSERT_EQ(s.joints.size(), 1u);
     EXPECT_EQ(s.channelCount(), 3);
 }
 

@@ -135,7 +135,7 @@ protected:
     double worstError(const BvhFile& bvh, int firstRow, double metresPerBvhUnit) const
     {
         const ForwardKinematics fk(m_clip.skeleton);
-        std::vector<glm::dvec3> acclaim(m_clip.skeleton.bones.size());
+        std::vector<glm::dvec3> acclaim(m_clip.skeleton.joints.size());
         double worst = 0;
         for (int f = 0; f < bvh.frames; ++f) {
             fk.computeFrame(m_clip.motion.frame(firstRow + f), true, acclaim);
@@ -145,9 +145,9 @@ protected:
                 // A joint sits at its bone's start (the parent bone's end); an End Site at the
                 // end of the bone that owns it.
                 const std::string& owner = j.endSite ? bvh.joints[size_t(j.parent)].name : j.name;
-                const int bone = m_clip.skeleton.findBone(owner);
+                const int bone = m_clip.skeleton.findJoint(owner);
                 EXPECT_GE(bone, 0) << owner;
-                const int at = j.endSite || bone == 0 ? bone : m_clip.skeleton.bones[size_t(bone)].parent;
+                const int at = j.endSite || bone == 0 ? bone : m_clip.skeleton.joints[size_t(bone)].parent;
                 const glm::dvec3 e = acclaim[size_t(at)];
                 worst = std::max(worst, (p[i] * metresPerBvhUnit - Eigen::Vector3d(e.x, e.y, e.z)).norm());
             }
@@ -174,7 +174,7 @@ TEST_F(BvhWriterTest, PlaybackMatchesAcclaimForwardKinematics)
     size_t leaves = 0;
     for (const BvhFile::Joint& j : bvh.joints)
         leaves += j.endSite;
-    EXPECT_EQ(bvh.joints.size() - leaves, m_clip.skeleton.bones.size());
+    EXPECT_EQ(bvh.joints.size() - leaves, m_clip.skeleton.joints.size());
     EXPECT_LT(worstError(bvh, first, 1.0), 1e-6);
 }
 

@@ -52,9 +52,9 @@ TEST(ClipLoader, LoadsClipWithFoundAsf)
     dir.write("minimal.asf", fixtureText("asf/minimal.asf"));
     const std::string amc = dir.write("minimal_01.amc", fixtureText("amc/minimal.amc"));
     const Clip clip = loadClip(amc);
-    EXPECT_EQ(clip.asfPath, (dir.path() / "minimal.asf").string());
-    EXPECT_EQ(clip.amcPath, amc);
-    EXPECT_EQ(clip.skeleton.bones.size(), 5u);
+    EXPECT_EQ(clip.skeletonPath, (dir.path() / "minimal.asf").string());
+    EXPECT_EQ(clip.motionPath, amc);
+    EXPECT_EQ(clip.skeleton.joints.size(), 5u);
     EXPECT_EQ(clip.motion.frameCount(), 3);
     EXPECT_EQ(clip.motion.firstFrame, 700);
 }

@@ -39,7 +39,7 @@ protected:
         delete s_clip;
         delete s_joints;
     }
-    static int bone(const char* name) { return s_clip->skeleton.findBone(name); }
+    static int bone(const char* name) { return s_clip->skeleton.findJoint(name); }
 
     /// Per-segment statistics of the generated motion, from its joint positions (metres).
     struct Stats {
@@ -80,9 +80,9 @@ JointTrajectories* DemoClipTest::s_joints = nullptr;
 TEST_F(DemoClipTest, HasTheAdvertisedShape)
 {
     const Clip& clip = *s_clip;
-    EXPECT_EQ(clip.skeleton.bones.size(), 24u);
-    EXPECT_EQ(clip.skeleton.lengthScale, 0.45);
-    EXPECT_TRUE(clip.skeleton.asfAnglesInDegrees);
+    EXPECT_EQ(clip.skeleton.joints.size(), 24u);
+    EXPECT_EQ(clip.skeleton.acclaim->lengthScale, 0.45);
+    EXPECT_TRUE(clip.skeleton.acclaim->anglesInDegrees);
     EXPECT_EQ(clip.motion.fps, 120.0);
     EXPECT_EQ(clip.motion.channelCount, clip.skeleton.channelCount());
     EXPECT_EQ(clip.motion.frameCount(), 36 * 120);

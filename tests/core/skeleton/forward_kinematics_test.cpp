@@ -3,6 +3,7 @@
 
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
+#include "core/skeleton/acclaim_skeleton.h"
 #include "tests/support/shared_data.h"
 
 #include <Eigen/Geometry>
@@ -18,30 +19,32 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 /// lengthScale 0.0254 makes one file unit one metre, so hand computations stay readable.
-Skeleton threeBoneSkeleton()
+std::vector<AcclaimBoneDefinition> threeBones()
 {
-    Skeleton s;
-    s.lengthScale = 0.0254;
-    Bone root;
-    root.name = "root";
-    root.dofs = {Channel::TX, Channel::TY, Channel::TZ, Channel::RX, Channel::RY, Channel::RZ};
-    s.bones.push_back(root);
-    Bone a;
-    a.name = "a";
-    a.parent = 0;
-    a.direction = {1, 0, 0};
-    a.length = 2;
-    a.axis = {0, 0, 90}; // local x axis = world y axis
-    a.dofs = {Channel::RX};
-    s.bones.push_back(a);
-    Bone b;
-    b.name = "b";
-    b.parent = 1;
-    b.direction = {0, 1, 0};
-    b.length = 1;
-    s.bones.push_back(b);
-    return s;
+    std::vector<AcclaimBoneDefinition> bones(3);
+    bones[0].name = "root";
+    bones[0].dofs = {Channel::TX, Channel::TY, Channel::TZ, Channel::RX, Channel::RY, Channel::RZ};
+    bones[1].name = "a";
+    bones[1].parent = 0;
+    bones[1].bone.direction = {1, 0, 0};
+    bones[1].bone.length = 2;
+    bones[1].bone.axis = {0, 0, 90}; // local x axis = world y axis
+    bones[1].dofs = {Channel::RX};
+    bones[2].name = "b";
+    bones[2].parent = 1;
+    bones[2].bone.direction = {0, 1, 0};
+    bones[2].bone.length = 1;
+    return bones;
 }
+
+Skeleton acclaimSkeleton(std::vector<AcclaimBoneDefinition> bones)
+{
+    AcclaimSkeleton acclaim;
+    acclaim.lengthScale = 0.0254;
+    return skeletonFromAcclaim("", acclaim, std::move(bones));
+}
+
+Skeleton threeBoneSkeleton() { return acclaimSkeleton(threeBones()); }
 
 void expectNear(const glm::dvec3& actual, const glm::dvec3& expected, double tolerance)
 {
@@ -90,9 +93,9 @@ TEST(ForwardKinematics, RadiansEqualDegrees)
 
 TEST(ForwardKinematics, LengthDofStretchesTheBone)
 {
-    Skeleton s = threeBoneSkeleton();
-    s.bones[1].dofs = {Channel::RX, Channel::Length};
-    const ForwardKinematics fk(s);
+    std::vector<AcclaimBoneDefinition> bones = threeBones();
+    bones[1].dofs = {Channel::RX, Channel::Length};
+    const ForwardKinematics fk(acclaimSkeleton(bones));
     std::vector<glm::dvec3> positions(3);
     fk.computeFrame(std::vector<double>{0, 0, 0, 0, 0, 0, 0, 0.5}, true, positions);
     expectNear(positions[1], {2.5, 0, 0}, 1e-12);
@@ -107,7 +110,7 @@ TEST(ForwardKinematics, RejectsBadInput)
     EXPECT_THROW(fk.computeFrame(std::vector<double>(7, 0.0), true, tooFew), std::invalid_argument);
 
     Skeleton childFirst = threeBoneSkeleton();
-    childFirst.bones[1].parent = 2;
+    childFirst.joints[1].parent = 2;
     EXPECT_THROW(ForwardKinematics{childFirst}, std::invalid_argument);
     EXPECT_THROW(ForwardKinematics{Skeleton{}}, std::invalid_argument);
 }
@@ -146,13 +149,13 @@ protected:
 TEST_F(CmuForwardKinematics, RestPoseIsTheSumOfBoneVectors)
 {
     const ForwardKinematics fk(m_skeleton);
-    std::vector<glm::dvec3> positions(m_skeleton.bones.size());
+    std::vector<glm::dvec3> positions(m_skeleton.joints.size());
     fk.computeFrame(std::vector<double>(size_t(m_skeleton.channelCount()), 0.0), true, positions);
-    const double scale = m_skeleton.metresPerUnit();
-    for (size_t b = 1; b < m_skeleton.bones.size(); ++b) {
+    const double scale = m_skeleton.metresPerUnit;
+    for (size_t b = 1; b < m_skeleton.joints.size(); ++b) {
         glm::dvec3 expected(0.0);
-        for (int i = int(b); i > 0; i = m_skeleton.bones[size_t(i)].parent)
-            expected += m_skeleton.bones[size_t(i)].direction * m_skeleton.bones[size_t(i)].length * scale;
+        for (int i = int(b); i > 0; i = m_skeleton.joints[size_t(i)].parent)
+            expected += m_skeleton.joints[size_t(i)].acclaim->direction * m_skeleton.joints[size_t(i)].acclaim->length * scale;
         expectNear(positions[b], expected, 1e-12);
     }
 }
@@ -162,17 +165,17 @@ TEST_F(CmuForwardKinematics, BoneLengthsStayConstantInEveryFrame)
     const ForwardKinematics fk(m_skeleton);
     const JointTrajectories joints = fk.computeAll(m_motion);
     ASSERT_EQ(joints.frameCount, 4579);
-    const double scale = m_skeleton.metresPerUnit();
+    const double scale = m_skeleton.metresPerUnit;
     double worst = 0;
     for (int f = 0; f < joints.frameCount; ++f)
-        for (size_t b = 1; b < m_skeleton.bones.size(); ++b) {
-            const glm::dvec3 d = joints.at(f, int(b)) - joints.at(f, m_skeleton.bones[b].parent);
+        for (size_t b = 1; b < m_skeleton.joints.size(); ++b) {
+            const glm::dvec3 d = joints.at(f, int(b)) - joints.at(f, m_skeleton.joints[b].parent);
             const double length = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
             // CMU directions are unit only to about 1e-6, so the exact invariant is the rest
             // length |direction| * length; it must equal length within that rounding.
-            const glm::dvec3 rest = m_skeleton.bones[b].direction * (m_skeleton.bones[b].length * scale);
+            const glm::dvec3 rest = m_skeleton.joints[b].acclaim->direction * (m_skeleton.joints[b].acclaim->length * scale);
             const double restLength = std::sqrt(rest.x * rest.x + rest.y * rest.y + rest.z * rest.z);
-            EXPECT_NEAR(restLength, m_skeleton.bones[b].length * scale, 1e-6 * m_skeleton.bones[b].length * scale);
+            EXPECT_NEAR(restLength, m_skeleton.joints[b].acclaim->length * scale, 1e-6 * m_skeleton.joints[b].acclaim->length * scale);
             worst = std::max(worst, std::abs(length - restLength));
         }
     EXPECT_LT(worst, 1e-9);
@@ -181,13 +184,13 @@ TEST_F(CmuForwardKinematics, BoneLengthsStayConstantInEveryFrame)
 TEST_F(CmuForwardKinematics, SubjectStandsUprightInFrameOne)
 {
     const ForwardKinematics fk(m_skeleton);
-    std::vector<glm::dvec3> p(m_skeleton.bones.size());
+    std::vector<glm::dvec3> p(m_skeleton.joints.size());
     fk.computeFrame(m_motion.frame(0), m_motion.anglesInDegrees, p);
-    const double head = p[size_t(m_skeleton.findBone("head"))].y;
+    const double head = p[size_t(m_skeleton.findJoint("head"))].y;
     const double root = p[0].y;
-    const double lfoot = p[size_t(m_skeleton.findBone("lfoot"))].y;
-    const double rfoot = p[size_t(m_skeleton.findBone("rfoot"))].y;
-    const double lhumerus = p[size_t(m_skeleton.findBone("lhumerus"))].y; // the elbow
+    const double lfoot = p[size_t(m_skeleton.findJoint("lfoot"))].y;
+    const double rfoot = p[size_t(m_skeleton.findJoint("rfoot"))].y;
+    const double lhumerus = p[size_t(m_skeleton.findJoint("lhumerus"))].y; // the elbow
     EXPECT_GT(head, root + 0.4);
     EXPECT_GT(root, lfoot + 0.6);
     EXPECT_GT(root, rfoot + 0.6);
@@ -212,18 +215,19 @@ std::vector<Eigen::Vector3d> eigenFk(const Skeleton& s, std::span<const double> 
             r = AngleAxisd(angles[axis] * kDeg, axes[axis]).toRotationMatrix() * r;
         return r;
     };
-    const double scale = s.metresPerUnit();
-    std::vector<Affine3d> world(s.bones.size());
-    std::vector<Vector3d> ends(s.bones.size());
+    const double scale = s.metresPerUnit;
+    std::vector<Affine3d> world(s.joints.size());
+    std::vector<Vector3d> ends(s.joints.size());
     const std::vector<int> offsets = s.channelOffsets();
-    for (size_t b = 0; b < s.bones.size(); ++b) {
-        const Bone& bone = s.bones[b];
-        const Eigen::Matrix3d c = b == 0 ? euler(s.rootOrientation, s.rootAxisOrder) : euler(bone.axis, bone.axisOrder);
+    for (size_t b = 0; b < s.joints.size(); ++b) {
+        const Joint& joint = s.joints[b];
+        const AcclaimBone& bone = *joint.acclaim;
+        const Eigen::Matrix3d c = b == 0 ? euler(s.acclaim->rootOrientation, s.acclaim->rootAxisOrder) : euler(bone.axis, bone.axisOrder);
         Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
         Vector3d translation = Vector3d::Zero();
-        for (size_t k = 0; k < bone.dofs.size(); ++k) {
+        for (size_t k = 0; k < joint.channels.size(); ++k) {
             const double v = channels[size_t(offsets[b]) + k];
-            switch (bone.dofs[k]) {
+            switch (joint.channels[k]) {
             case Channel::RX: m = AngleAxisd(v * kDeg, Vector3d::UnitX()).toRotationMatrix() * m; break;
             case Channel::RY: m = AngleAxisd(v * kDeg, Vector3d::UnitY()).toRotationMatrix() * m; break;
             case Channel::RZ: m = AngleAxisd(v * kDeg, Vector3d::UnitZ()).toRotationMatrix() * m; break;
@@ -237,13 +241,13 @@ std::vector<Eigen::Vector3d> eigenFk(const Skeleton& s, std::span<const double> 
         local.linear() = c * m * c.transpose();
         const Vector3d vec = Vector3d(bone.direction.x, bone.direction.y, bone.direction.z) * bone.length * scale;
         if (b == 0) {
-            const Vector3d rootPos(s.rootPosition.x, s.rootPosition.y, s.rootPosition.z);
+            const Vector3d rootPos(s.acclaim->rootPosition.x, s.acclaim->rootPosition.y, s.acclaim->rootPosition.z);
             world[b] = Eigen::Translation3d((rootPos + translation) * scale) * local;
         } else {
-            const Bone& parent = s.bones[size_t(bone.parent)];
+            const AcclaimBone& parent = *s.joints[size_t(joint.parent)].acclaim;
             const Vector3d parentVec =
                 Vector3d(parent.direction.x, parent.direction.y, parent.direction.z) * parent.length * scale;
-            world[b] = world[size_t(bone.parent)] * Eigen::Translation3d(parentVec) * local;
+            world[b] = world[size_t(joint.parent)] * Eigen::Translation3d(parentVec) * local;
         }
         ends[b] = world[b] * vec;
     }
@@ -253,12 +257,12 @@ std::vector<Eigen::Vector3d> eigenFk(const Skeleton& s, std::span<const double> 
 TEST_F(CmuForwardKinematics, AgreesWithAnIndependentEigenComputation)
 {
     const ForwardKinematics fk(m_skeleton);
-    std::vector<glm::dvec3> p(m_skeleton.bones.size());
+    std::vector<glm::dvec3> p(m_skeleton.joints.size());
     for (int frame : {0, 1, 500, 1234, 2500, 4000, m_motion.frameCount() - 1}) {
         fk.computeFrame(m_motion.frame(frame), m_motion.anglesInDegrees, p);
         const std::vector<Eigen::Vector3d> expected = eigenFk(m_skeleton, m_motion.frame(frame));
         for (size_t b = 0; b < p.size(); ++b) {
-            SCOPED_TRACE("frame " + std::to_string(frame) + " bone " + m_skeleton.bones[b].name);
+            SCOPED_TRACE("frame " + std::to_string(frame) + " bone " + m_skeleton.joints[b].name);
             expectNear(p[b], {expected[b].x(), expected[b].y(), expected[b].z()}, 1e-9);
         }
     }
@@ -269,7 +273,7 @@ TEST_F(CmuForwardKinematics, SharedSinesAndCosinesGiveTheSamePose)
     // The joint-angle features compute sinCos() once and hand it to computeFrame: the pose, the
     // world rotations and rootRotation() must be those of the plain call.
     const ForwardKinematics fk(m_skeleton);
-    const size_t bones = m_skeleton.bones.size(), channels = size_t(fk.channelCount());
+    const size_t bones = m_skeleton.joints.size(), channels = size_t(fk.channelCount());
     std::vector<glm::dvec3> plain(bones), shared(bones);
     std::vector<glm::dmat3> plainRotations(bones), sharedRotations(bones);
     std::vector<double> sines(channels, 0.0), cosines(channels, 1.0);
@@ -283,7 +287,7 @@ TEST_F(CmuForwardKinematics, SharedSinesAndCosinesGiveTheSamePose)
         }
         EXPECT_EQ(fk.rootRotation(sines, cosines), plainRotations[0]);
         // The rotation is a rotation: orthonormal.
-        const glm::dmat3 r = plainRotations[size_t(m_skeleton.findBone("lhumerus"))];
+        const glm::dmat3 r = plainRotations[size_t(m_skeleton.findJoint("lhumerus"))];
         const glm::dmat3 identity = glm::transpose(r) * r;
         for (int c = 0; c < 3; ++c)
             for (int row = 0; row < 3; ++row)

@@ -4,6 +4,7 @@
 // A hand-made stick figure for view tests: root + spine/head + two legs + two arms, one
 // metre per file unit, root channels only. The root walks along +X by `stepMetres` a frame.
 
+#include "core/skeleton/acclaim_skeleton.h"
 #include "core/skeleton/clip.h"
 
 #include <glm/geometric.hpp>
@@ -15,23 +16,21 @@ namespace motioncuts::test {
 inline std::shared_ptr<Clip> syntheticClip(int frames = 60, int firstFrame = 1, double stepMetres = 0.01)
 {
     auto clip = std::make_shared<Clip>();
-    Skeleton& s = clip->skeleton;
-    s.lengthScale = 0.0254; // metresPerUnit() == 1
-    s.rootPosition = {0.0, 1.0, 0.0};
-    Bone root;
-    root.name = "root";
-    root.parent = -1;
-    root.dofs = {Channel::TX, Channel::TY, Channel::TZ, Channel::RX, Channel::RY, Channel::RZ};
-    s.bones.push_back(root);
+    AcclaimSkeleton acclaim;
+    acclaim.lengthScale = 0.0254; // metresPerUnit == 1
+    acclaim.rootPosition = {0.0, 1.0, 0.0};
+    std::vector<AcclaimBoneDefinition> bones(1);
+    bones[0].name = "root";
+    bones[0].dofs = {Channel::TX, Channel::TY, Channel::TZ, Channel::RX, Channel::RY, Channel::RZ};
     auto add = [&](const char* name, int parent, glm::dvec3 direction, double length) {
-        Bone b;
+        AcclaimBoneDefinition b;
         b.name = name;
-        b.id = int(s.bones.size());
+        b.bone.id = int(bones.size());
         b.parent = parent;
-        b.direction = direction;
-        b.length = length;
-        s.bones.push_back(b);
-        return int(s.bones.size()) - 1;
+        b.bone.direction = glm::normalize(direction);
+        b.bone.length = length;
+        bones.push_back(b);
+        return int(bones.size()) - 1;
     };
     const int spine = add("spine", 0, {0, 1, 0}, 0.5);
     add("head", spine, {0, 1, 0}, 0.25);
@@ -41,7 +40,8 @@ inline std::shared_ptr<Clip> syntheticClip(int frames = 60, int firstFrame = 1, 
     add("rtibia", rfemur, {0, -1, 0}, 0.45);
     add("lhumerus", spine, {1, -0.2, 0}, 0.55);
     add("rhumerus", spine, {-1, -0.2, 0}, 0.55);
-    for (Bone& b : s.bones) b.direction = glm::length(b.direction) > 0 ? glm::normalize(b.direction) : b.direction;
+    clip->skeleton = skeletonFromAcclaim("synthetic", acclaim, std::move(bones));
+    const Skeleton& s = clip->skeleton;
 
     Motion& m = clip->motion;
     m.firstFrame = firstFrame;
