@@ -1,8 +1,14 @@
 # SPDX-License-Identifier: MIT
 # Subcommands live in a library so tests can call them in-process; main.cpp only dispatches.
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
 add_library(motioncuts_cli_commands STATIC
-    arguments.cpp
+    command_line.cpp
     clip_options.cpp
+    segmentation_options.cpp
+    terminal_progress.cpp
+    json_report.cpp
     info_command.cpp
     export_command.cpp
     segment_command.cpp
@@ -12,7 +18,11 @@ add_library(motioncuts_cli_commands STATIC
     bench_command.cpp
     make_demo_command.cpp)
 target_include_directories(motioncuts_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motioncuts_cli_commands PUBLIC motioncuts::core PRIVATE motioncuts::warnings)
+target_link_libraries(motioncuts_cli_commands PUBLIC motioncuts::core CLI11::CLI11 nlohmann_json::nlohmann_json
+    PRIVATE motioncuts::warnings)
+# --version reports the project's version, so it cannot drift from CMakeLists.txt.
+target_compile_definitions(motioncuts_cli_commands PRIVATE MOTIONCUTS_VERSION="${PROJECT_VERSION}")
+add_library(motioncuts::cli_commands ALIAS motioncuts_cli_commands)
 
 add_executable(motioncuts-cli main.cpp)
 target_link_libraries(motioncuts-cli PRIVATE motioncuts_cli_commands motioncuts::warnings)

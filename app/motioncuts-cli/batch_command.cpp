@@ -3,22 +3,25 @@
 // summary CSV; clips whose result exists are skipped (resumable); a bad clip is reported
 // and skipped. --shard I/N takes every N-th clip, so the same command runs as a cluster
 // array job (one shard per task) writing into one output folder.
-#include "arguments.h"
-#include "clip_options.h"
-#include "command.h"
+#include "batch_command.h"
+
+#include "terminal_progress.h"
 
 #include "core/engine/result_export.h"
 #include "core/engine/segmentation_engine.h"
 #include "core/io/atomic_file_writer.h"
 #include "core/io/cuts_writer.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
+#include <memory>
 #include <mutex>
+#include <ostream>
 #include <sstream>
 #include <thread>
 
@@ -59,19 +62,20 @@ std::pair<int, int> parseShard(const std::string& text)
 
 } // namespace
 
-int runBatch(const std::vector<std::string>& args, std::ostream& out)
+int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
 {
-    const Arguments a(args, {"out", "jobs", "shard", "sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "min-segment", "window", "asf"},
-                      {"auto", "auto-sigma", "auto-k", "no-refine"});
-    if (a.positionals().size() != 1)
-        throw UsageError{"batch takes exactly one input folder"};
-    const fs::path input = a.positionals()[0];
-    const fs::path output = a.required("out");
+    const fs::path input = options.inputFolder;
+    const fs::path output = options.outFolder;
     if (!fs::is_directory(input))
         throw std::runtime_error(input.string() + ": not a folder");
-    const SegmentationParams params = segmentationParamsFrom(a);
-    const auto [shardIndex, shardCount] = parseShard(a.value("shard").value_or("0/1"));
-    const int jobs = std::max(1, a.integer("jobs", int(std::max(1u, std::thread::hardware_concurrency()))));
+    SegmentationParams params = options.segmentation.params();
+    // A library's clips differ in length and content: what is not given is chosen per clip.
+    if (!options.segmentation.givenSigmaFrames())
+        params.autoSigma = true;
+    if (!options.segmentation.k)
+        params.autoK = true;
+    const auto [shardIndex, shardCount] = parseShard(options.shard);
+    const int jobs = std::max(1, options.jobs.value_or(int(std::max(1u, std::thread::hardware_concurrency()))));
 
     std::vector<fs::path> clips;
     for (const auto& entry : fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied)) {
@@ -90,6 +94,7 @@ int runBatch(const std::vector<std::string>& args, std::ostream& out)
     std::vector<ClipOutcome> outcomes(mine.size());
     std::atomic<size_t> next{0}, done{0};
     std::mutex printMutex;
+    TerminalProgress progress("batch", err, TerminalProgress::stderrIsTerminal());
     const auto started = std::chrono::steady_clock::now();
     auto worker = [&] {
         for (size_t i = next++; i < mine.size(); i = next++) {
@@ -104,7 +109,7 @@ int runBatch(const std::vector<std::string>& args, std::ostream& out)
                 if (fs::exists(result)) {
                     o.status = "skipped";
                 } else {
-                    const auto clip = std::make_shared<const Clip>(loadClipFrom(a, mine[i].string()));
+                    const auto clip = std::make_shared<const Clip>(options.clip.load(mine[i].string()));
                     SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
                     const SegmentationResult r = engine.run(params);
                     const Motion& m = clip->motion;
@@ -122,10 +127,11 @@ int runBatch(const std::vector<std::string>& args, std::ostream& out)
             o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const size_t finished = ++done;
             std::lock_guard lock(printMutex);
-            std::cerr << "[" << finished << "/" << mine.size() << "] " << o.status << ' ' << o.clip;
+            std::string line = "[" + std::to_string(finished) + "/" + std::to_string(mine.size()) + "] " + o.status + ' ' + o.clip;
             if (o.status == "error")
-                std::cerr << ": " << o.detail;
-            std::cerr << '\n';
+                line += ": " + o.detail;
+            progress.message(line, err);
+            progress.update(double(finished) / double(mine.size()));
         }
     };
     std::vector<std::thread> pool;
@@ -133,9 +139,11 @@ int runBatch(const std::vector<std::string>& args, std::ostream& out)
         pool.emplace_back(worker);
     for (auto& t : pool)
         t.join();
+    progress.finish();
 
-    // One summary per shard so that array tasks never write the same file.
-    std::string summary = "clip,status,frames,segments,seconds,detail\n";
+    // One summary per shard so that array tasks never write the same file; only shard 0
+    // has the header, so `cat summary-*-of-N.csv` is one valid CSV.
+    std::string summary = shardIndex == 0 ? "clip,status,frames,segments,seconds,detail\n" : "";
     int ok = 0, skipped = 0, failed = 0;
     for (const ClipOutcome& o : outcomes) {
         char seconds[32];
@@ -153,6 +161,27 @@ int runBatch(const std::vector<std::string>& args, std::ostream& out)
     out << ok << " segmented, " << skipped << " already done, " << failed << " failed, in " << wall << " s with " << jobs
         << " jobs; summary " << (output / summaryName).string() << '\n';
     return failed ? ExitBadInput : ExitOk;
+}
+
+CommandAction addBatchCommand(CLI::App& app)
+{
+    auto options = std::make_shared<BatchOptions>();
+    CLI::App* command = app.add_subcommand(
+        "batch", "Segment every .amc under a folder on all cores: one JSON cut list per clip and a summary CSV; "
+                 "clips with a result are skipped, so an interrupted run resumes");
+    command->add_option("folder", options->inputFolder, "Input folder, searched recursively")->required();
+    command->add_option("-o,--out", options->outFolder, "Output folder: the cut lists mirror the input tree")->required();
+    command->add_option("-j,--jobs", options->jobs, "Worker threads (default: one per core)");
+    command->add_option("--shard", options->shard,
+                        "I/N: take every N-th clip from the I-th, for cluster array jobs; writes summary-I-of-N.csv, "
+                        "the header only in shard 0's, so the shards concatenate into one CSV")
+        ->capture_default_str();
+    options->segmentation.addAll(*command);
+    options->clip.addTo(*command);
+    // The help of sigma and K tells batch's own default.
+    command->get_option("--sigma")->description("Sigma in working frames (default: chosen per clip)");
+    command->get_option("--k")->description("Number of segments (default: chosen per clip)");
+    return [options](std::ostream& out, std::ostream& err) { return runBatch(*options, out, err); };
 }
 
 } // namespace motioncuts::cli

@@ -3,9 +3,9 @@
 // clip, or on a long clip spliced from several clips of one subject (--splice). With
 // --write-splice FILE.amc the splice is also written as an AMC (its ASF beside it, same stem),
 // so that a whole `motioncuts-cli segment` process can be measured on it (/usr/bin/time -v).
-#include "arguments.h"
-#include "clip_options.h"
-#include "command.h"
+#include "bench_command.h"
+
+#include "json_report.h"
 
 #include "core/engine/segmentation_engine.h"
 #include "core/features/feature_extractor.h"
@@ -22,6 +22,9 @@
 #include "core/segment/spectral_ncut.h"
 #include "core/skeleton/forward_kinematics.h"
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,6 +32,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <ostream>
 
 namespace fs = std::filesystem;
@@ -80,46 +84,39 @@ Clip splice(const std::vector<fs::path>& amcs, int frames, double fps)
 
 } // namespace
 
-int runBench(const std::vector<std::string>& args, std::ostream& out)
+int runBench(const BenchOptions& options, std::ostream& out)
 {
-    const Arguments a(args, {"asf", "fps", "working-fps", "sigma", "sigma-seconds", "k", "repeats", "splice", "frames", "features", "write-splice"},
-                      {"baselines", "skip-spectral"});
-    SegmentationParams params;
-    params.workingFps = a.number("working-fps", 30.0);
-    params.sigmaFrames = a.has("sigma-seconds") ? a.number("sigma-seconds", 5.0) * params.workingFps : a.number("sigma", 150.0);
-    params.k = a.integer("k", 7);
-    if (const auto name = a.value("features")) {
-        const auto set = featureSetFromName(*name);
-        if (!set)
-            throw UsageError{"unknown --features '" + *name + "'"};
-        params.featureSet = *set;
-    }
-    const int repeats = std::max(1, a.integer("repeats", 5));
-    const double fps = a.number("fps", 120.0);
+    const SegmentationParams params = options.segmentation.params();
+    const int repeats = std::max(1, options.repeats);
+    const double fps = options.clip.fps;
+    nlohmann::ordered_json report;
 
     Clip clip;
     double readMs = 0.0;
     double megabytes = 0.0;
-    if (const auto dir = a.value("splice")) {
+    if (!options.splicePath.empty()) {
         std::vector<fs::path> amcs;
-        for (const auto& e : fs::directory_iterator(*dir))
+        for (const auto& e : fs::directory_iterator(options.splicePath))
             if (e.path().extension() == ".amc")
                 amcs.push_back(e.path());
         std::sort(amcs.begin(), amcs.end());
         if (amcs.empty())
-            throw std::runtime_error(*dir + ": no .amc files to splice");
-        clip = splice(amcs, a.integer("frames", 60000), fps);
-        if (const auto path = a.value("write-splice")) {
-            const fs::path amc = *path;
+            throw std::runtime_error(options.splicePath + ": no .amc files to splice");
+        clip = splice(amcs, options.frames, fps);
+        if (!options.writeSplicePath.empty()) {
+            const fs::path amc = options.writeSplicePath;
             AmcWriter::write(amc, clip, 0, clip.motion.frameCount() - 1, WriteOptions{true});
             AmcWriter::copyAsf(fs::path(amc).replace_extension(".asf"), clip, WriteOptions{true});
-            out << "wrote " << amc.string() << " (" << clip.motion.frameCount() << " frames)\n";
+            if (options.json)
+                report["wrote_splice"] = amc.string();
+            else
+                out << "wrote " << amc.string() << " (" << clip.motion.frameCount() << " frames)\n";
         }
     } else {
-        if (a.positionals().size() != 1)
+        if (options.clipPath.empty())
             throw UsageError{"bench takes one CLIP.amc, or --splice DIR --frames N"};
-        const std::string amc = a.positionals()[0];
-        const std::string asf = a.value("asf").value_or(findAsfFor(amc));
+        const std::string& amc = options.clipPath;
+        const std::string asf = options.clip.asfPath.empty() ? findAsfFor(amc) : options.clip.asfPath;
         clip.skeleton = AsfReader::readFile(asf);
         clip.asfPath = asf;
         clip.amcPath = amc;
@@ -129,13 +126,31 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
     const auto shared = std::make_shared<const Clip>(clip);
 
     char line[256];
+    nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+    // Text rows are printed as each stage ends (a long bench shows its progress); JSON at the end.
     auto row = [&](const char* stage, double ms, const std::string& note = "") {
+        if (options.json) {
+            stages.push_back({{"stage", stage}, {"ms", ms}, {"note", note}});
+            return;
+        }
         std::snprintf(line, sizeof line, "  %-28s %10.3f ms  %s\n", stage, ms, note.c_str());
-        out << line;
+        out << line << std::flush;
     };
-    out << "clip: " << clip.amcPath << ", " << clip.motion.frameCount() << " frames at " << fps << " fps; working "
-        << params.workingFps << " fps, sigma " << params.sigmaFrames << " frames (" << params.sigmaSeconds() << " s), K "
-        << params.k << ", features " << featureSetName(params.featureSet) << "; medians of " << repeats << " runs\n";
+    if (options.json) {
+        report["clip"] = clip.amcPath;
+        report["frames"] = clip.motion.frameCount();
+        report["fps"] = fps;
+        report["working_fps"] = params.workingFps;
+        report["sigma_frames"] = params.sigmaFrames;
+        report["sigma_seconds"] = params.sigmaSeconds();
+        report["k"] = params.k;
+        report["features"] = std::string(featureSetName(params.featureSet));
+        report["repeats"] = repeats;
+    } else {
+        out << "clip: " << clip.amcPath << ", " << clip.motion.frameCount() << " frames at " << fps << " fps; working "
+            << params.workingFps << " fps, sigma " << params.sigmaFrames << " frames (" << params.sigmaSeconds() << " s), K "
+            << params.k << ", features " << featureSetName(params.featureSet) << "; medians of " << repeats << " runs\n";
+    }
     if (readMs > 0.0)
         row("read AMC", readMs, std::to_string(int(megabytes / (readMs / 1000.0))) + " MB/s");
 
@@ -161,12 +176,12 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
     row("MSG W (reusing w)", graphMs, std::to_string(W.memoryBytes() / 1000000) + " MB");
     SpectralNcutParams spectral;
     spectral.minSegmentFrames = int(std::lround(params.minSegmentSeconds * features.fps));
-    if (!a.has("skip-spectral")) // the paper's solver grows faster than N*band: optional on long clips
+    if (!options.skipSpectral) // the paper's solver grows faster than N*band: optional on long clips
         row("spectral ncut", medianMs(repeats, [&] { (void)SpectralNcut::segment(W, params.k, spectral); }));
     ExactNcutParams exact;
     exact.minSegmentFrames = spectral.minSegmentFrames;
     row("exact ncut (DP)", medianMs(repeats, [&] { (void)ExactNcut::segment(W, params.k, exact); }));
-    if (a.has("baselines")) {
+    if (options.baselines) {
         row("pca baseline", medianMs(repeats, [&] { (void)PcaSegmenter::segment(features.values, features.fps); }));
         row("ppca baseline", medianMs(repeats, [&] { (void)PpcaSegmenter::segment(features.values, features.fps); }));
         row("gmm baseline", medianMs(repeats, [&] { (void)GmmSegmenter::segment(features.values, features.fps, params.k); }));
@@ -189,8 +204,35 @@ int runBench(const std::vector<std::string>& args, std::ostream& out)
             p.k = params.k + 1 + (++flip % 3);
             (void)engine.run(p);
         }));
-    out << "  peak resident memory: " << peakRssKb() / 1024 << " MB\n";
+    if (options.json) {
+        report["stages"] = stages;
+        report["peak_resident_mb"] = peakRssKb() / 1024;
+        writeJsonReport(out, report);
+    } else {
+        out << "  peak resident memory: " << peakRssKb() / 1024 << " MB\n";
+    }
     return ExitOk;
+}
+
+CommandAction addBenchCommand(CLI::App& app)
+{
+    auto options = std::make_shared<BenchOptions>();
+    CLI::App* command = app.add_subcommand("bench", "Time each stage of the pipeline and whole runs (medians of repeated runs)");
+    command->add_option("clip", options->clipPath, "The clip (.amc); ignored with --splice");
+    options->clip.addTo(*command);
+    options->segmentation.addSigma(*command);
+    options->segmentation.addK(*command);
+    options->segmentation.addWorkingFps(*command);
+    options->segmentation.addFeatures(*command);
+    command->add_option("--repeats", options->repeats, "Runs per timing")->capture_default_str();
+    command->add_option("--splice", options->splicePath, "Instead of a clip: splice the .amc files of this folder (one skeleton)");
+    command->add_option("--frames", options->frames, "Length of the splice in frames")->capture_default_str();
+    command->add_option("--write-splice", options->writeSplicePath,
+                        "Also write the splice as FILE.amc with FILE.asf beside it, to time a whole segment process on it");
+    command->add_flag("--baselines", options->baselines, "Time the PCA, PPCA and GMM baselines too");
+    command->add_flag("--skip-spectral", options->skipSpectral, "Skip the paper's spectral solver (slow on long clips)");
+    command->add_flag("--json", options->json, "Write the timings as a JSON object");
+    return [options](std::ostream& out, std::ostream&) { return runBench(*options, out); };
 }
 
 } // namespace motioncuts::cli

@@ -1,55 +1,30 @@
 // SPDX-License-Identifier: MIT
 #include "clip_options.h"
 
+#include "command.h"
+
 #include "core/io/clip_loader.h"
+
+#include <CLI/CLI.hpp>
 
 namespace motioncuts::cli {
 
-Clip loadClipFrom(const Arguments& args, const std::string& amcPath)
+void ClipOptions::addTo(CLI::App& command)
 {
-    AmcReadOptions options;
-    options.fps = args.number("fps", 120.0);
-    if (!(options.fps > 0.0))
-        throw UsageError{"--fps must be positive"};
-    return loadClip(amcPath, args.value("asf").value_or(""), options);
+    command.add_option("--asf", asfPath, "Skeleton file of the clip (default: the .asf beside the .amc)");
+    command.add_option("--fps", fps, "Capture rate of the AMC file in frames per second")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
 }
 
-SegmentationParams segmentationParamsFrom(const Arguments& args)
+Clip ClipOptions::load(const std::string& amcPath) const
 {
-    SegmentationParams params;
-    params.workingFps = args.number("working-fps", params.workingFps);
-    if (!(params.workingFps > 0.0))
-        throw UsageError{"--working-fps must be positive"};
-    params.sigmaFrames = args.number("sigma", params.sigmaFrames);
-    if (args.has("sigma-seconds"))
-        params.sigmaFrames = args.number("sigma-seconds", 0.0) * params.workingFps;
-    if (!(params.sigmaFrames > 0.0))
-        throw UsageError{"sigma must be positive"};
-    params.k = args.integer("k", params.k);
-    if (params.k < 1)
-        throw UsageError{"--k must be at least 1"};
-    params.minSegmentSeconds = args.number("min-segment", params.minSegmentSeconds);
-    if (!(params.minSegmentSeconds >= 0.0))
-        throw UsageError{"--min-segment must be >= 0 seconds"};
-    params.featureWindowSeconds = args.number("window", params.featureWindowSeconds);
-    if (!(params.featureWindowSeconds > 0.0))
-        throw UsageError{"--window must be a positive number of seconds"};
-    if (const auto name = args.value("method")) {
-        const auto method = methodFromName(*name);
-        if (!method)
-            throw UsageError{"unknown --method '" + *name + "' (spectral, exact, pca, ppca, gmm)"};
-        params.method = *method;
-    }
-    if (const auto name = args.value("features")) {
-        const auto set = featureSetFromName(*name);
-        if (!set)
-            throw UsageError{"unknown --features '" + *name + "' (root-distances, joint-angles, quaternions, windowed)"};
-        params.featureSet = *set;
-    }
-    params.refineCuts = !args.has("no-refine");
-    params.autoSigma = args.has("auto") || args.has("auto-sigma");
-    params.autoK = args.has("auto") || args.has("auto-k");
-    return params;
+    // Also checked here for callers that fill the struct without parsing.
+    if (!(fps > 0.0))
+        throw UsageError{"--fps must be positive"};
+    AmcReadOptions options;
+    options.fps = fps;
+    return loadClip(amcPath, asfPath, options);
 }
 
 } // namespace motioncuts::cli

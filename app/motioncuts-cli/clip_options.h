@@ -1,19 +1,27 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "arguments.h"
-
-#include "core/engine/segmentation_params.h"
+#include "core/io/amc_reader.h"
 #include "core/skeleton/clip.h"
+
+#include <string>
+
+namespace CLI {
+class App;
+}
 
 namespace motioncuts::cli {
 
-/// Reads CLIP.amc with --asf and --fps (the clip's capture rate, default 120).
-Clip loadClipFrom(const Arguments& args, const std::string& amcPath);
+/// --asf and --fps: how every command that reads AMC clips reads them.
+struct ClipOptions {
+    std::string asfPath;                 ///< empty: the ASF found beside the AMC (findAsfFor)
+    double fps = AmcReadOptions{}.fps;   ///< capture rate of the AMC, which does not store one
 
-/// --sigma (working frames) or --sigma-seconds, --k, --method, --features, --working-fps,
-/// --min-segment (seconds), --auto / --auto-sigma / --auto-k. Defaults: the best measured
-/// configuration (exact Ncut on windowed joint-angle features, sigma 150 at 30 fps).
-SegmentationParams segmentationParamsFrom(const Arguments& args);
+    /// Declares --asf and --fps on `command`; the parsed values land in this object.
+    void addTo(CLI::App& command);
+
+    /// Reads `amcPath` with these options. Bad files throw ParseError / std::runtime_error.
+    Clip load(const std::string& amcPath) const;
+};
 
 } // namespace motioncuts::cli

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `evaluate-splices`: segmentation quality on seeded random splices of one subject's clips
 // (known cuts at the junctions), so that settings are chosen on data other than subject 86.
-#include "arguments.h"
-#include "command.h"
+#include "evaluate_splices_command.h"
 
 #include "core/engine/parameter_suggestion.h"
 #include "core/engine/segmentation_engine.h"
@@ -10,6 +9,8 @@
 #include "core/eval/splice_builder.h"
 #include "core/io/clip_loader.h"
 #include "core/segment/exact_ncut.h"
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -40,20 +41,6 @@ double median(std::vector<double> v)
     std::sort(v.begin(), v.end());
     const size_t h = v.size() / 2;
     return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
-
-std::vector<double> numberList(const std::string& text)
-{
-    std::vector<double> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ','))
-        try {
-            out.push_back(std::stod(item));
-        } catch (const std::exception&) {
-            throw UsageError{"not a number list: " + text};
-        }
-    return out;
 }
 
 /// The rows printed, in order of first appearance.
@@ -106,12 +93,10 @@ private:
 using Objective = ExactNcutParams::Objective;
 
 /// --objective names, in the order given.
-std::vector<Objective> objectiveList(const std::string& text)
+std::vector<Objective> objectiveList(const std::vector<std::string>& names)
 {
     std::vector<Objective> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
+    for (const std::string& item : names) {
         if (item == "ncut")
             out.push_back(Objective::NormalizedCut);
         else if (item == "null")
@@ -165,39 +150,43 @@ std::string fixed(double v)
 
 } // namespace
 
-int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
+EvaluateSplicesOptions::EvaluateSplicesOptions()
+    : fadeSeconds(SpliceOptions{}.crossFadeSeconds)
+    , windowSeconds{SegmentationParams{}.featureWindowSeconds}
+    , kThreshold(SuggestionOptions{}.kThreshold)
 {
-    const Arguments a(args,
-                      {"seed", "count", "clips-per-splice", "max-frames", "fade", "window", "min-segment", "sigma-seconds",
-                       "k-rule", "k-threshold", "auto-sigmas", "objective"},
-                      {"sweep", "no-baselines", "no-auto", "verbose"});
-    if (a.positionals().empty())
+}
+
+int runEvaluateSplices(const EvaluateSplicesOptions& options, std::ostream& out)
+{
+    if (options.folders.empty())
         throw UsageError{"evaluate-splices needs at least one subject folder (one ASF and its AMC clips)"};
-    const unsigned seed = unsigned(a.integer("seed", 1));
-    const int count = a.integer("count", 10);
+    const unsigned seed = unsigned(options.seed);
+    const int count = options.count;
     int minParts = 4, maxParts = 4;
-    if (const auto parts = a.value("clips-per-splice")) {
-        const auto dash = parts->find('-');
+    {
+        const std::string& parts = options.clipsPerSplice;
+        const auto dash = parts.find('-');
         try {
-            minParts = std::stoi(parts->substr(0, dash));
-            maxParts = dash == std::string::npos ? minParts : std::stoi(parts->substr(dash + 1));
+            minParts = std::stoi(parts.substr(0, dash));
+            maxParts = dash == std::string::npos ? minParts : std::stoi(parts.substr(dash + 1));
         } catch (const std::exception&) {
             throw UsageError{"--clips-per-splice takes M or A-B"};
         }
     }
     if (count < 1 || minParts < 2 || maxParts < minParts)
         throw UsageError{"need --count >= 1 and --clips-per-splice >= 2"};
-    const int maxFrames = a.integer("max-frames", 1000);
+    const int maxFrames = options.maxFrames;
     SpliceOptions spliceOptions;
-    spliceOptions.crossFadeSeconds = a.number("fade", spliceOptions.crossFadeSeconds);
+    spliceOptions.crossFadeSeconds = options.fadeSeconds;
 
     SegmentationParams base;
-    base.minSegmentSeconds = a.number("min-segment", base.minSegmentSeconds);
-    std::vector<double> windows = a.has("window") ? numberList(*a.value("window")) : std::vector<double>{base.featureWindowSeconds};
-    const std::vector<double> fixedSigmas = a.has("sigma-seconds") ? numberList(*a.value("sigma-seconds")) : std::vector<double>{5.0, 15.0};
+    base.minSegmentSeconds = options.segmentation.minSegmentSeconds;
+    const std::vector<double>& windows = options.windowSeconds;
+    const std::vector<double>& fixedSigmas = options.sigmaSeconds;
     // --objective: exact rows for each DP objective (default: the engine's own, through run()).
-    const bool objectiveRows = a.has("objective");
-    const std::vector<Objective> objectives = objectiveRows ? objectiveList(*a.value("objective")) : std::vector<Objective>{};
+    const bool objectiveRows = !options.objectives.empty();
+    const std::vector<Objective> objectives = objectiveList(options.objectives);
 
     // Automatic-K variants: the default, or (--sweep) a grid over both rules.
     struct AutoVariant {
@@ -205,19 +194,19 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
         SuggestionOptions options;
     };
     SuggestionOptions chosen;
-    if (const auto rule = a.value("k-rule")) {
-        if (*rule == "separation")
+    if (!options.kRule.empty()) {
+        if (options.kRule == "separation")
             chosen.kRule = KRule::Separation;
-        else if (*rule == "penalised")
+        else if (options.kRule == "penalised")
             chosen.kRule = KRule::Penalised;
         else
             throw UsageError{"--k-rule is separation or penalised"};
     }
-    chosen.kThreshold = a.number("k-threshold", chosen.kThreshold);
-    if (a.has("auto-sigmas"))
-        chosen.sigmaSeconds = numberList(*a.value("auto-sigmas"));
+    chosen.kThreshold = options.kThreshold;
+    if (!options.autoSigmas.empty())
+        chosen.sigmaSeconds = options.autoSigmas;
     std::vector<AutoVariant> autos{{"auto (as configured)", chosen}};
-    if (a.has("sweep")) {
+    if (options.sweep) {
         for (double t : {0.5, 0.75, 1.0, 1.5, 2.0, 3.0}) {
             SuggestionOptions o = chosen;
             o.kRule = KRule::Separation;
@@ -233,11 +222,11 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
     }
 
     const std::vector<AutoVariant> noAutos;
-    const std::vector<AutoVariant>& autoRows = a.has("no-auto") ? noAutos : autos;
+    const std::vector<AutoVariant>& autoRows = options.noAuto ? noAutos : autos;
 
     Table all;
-    for (size_t dirIndex = 0; dirIndex < a.positionals().size(); ++dirIndex) {
-        const std::filesystem::path dir = a.positionals()[dirIndex];
+    for (size_t dirIndex = 0; dirIndex < options.folders.size(); ++dirIndex) {
+        const std::filesystem::path dir = options.folders[dirIndex];
         std::vector<std::filesystem::path> amcs;
         for (const auto& entry : std::filesystem::directory_iterator(dir))
             if (entry.path().extension() == ".amc")
@@ -273,10 +262,10 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
             EvaluationOptions evalOptions;
             evalOptions.fps = clip->motion.fps;
             auto f1 = [&](const std::vector<int>& cuts) { return evaluateCuts(cuts, truth, evalOptions).f1; };
-            if (a.has("verbose"))
+            if (options.verbose)
                 out << "   " << truth.trial << " (" << clip->motion.frameCount() << " frames, K " << trueK << ")\n";
 
-            if (!a.has("no-baselines")) {
+            if (!options.noBaselines) {
                 for (double sigma : fixedSigmas) {
                     SegmentationParams p = base;
                     p.method = Method::Spectral;
@@ -290,14 +279,14 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
                 const std::string w = "window " + fixed(window) + " s: ";
                 SegmentationParams p = base;
                 p.featureWindowSeconds = window;
-                if (!a.has("no-baselines") || objectiveRows)
+                if (!options.noBaselines || objectiveRows)
                     for (double sigma : fixedSigmas) {
                         SegmentationParams q = p;
                         q.sigmaFrames = sigma * q.workingFps;
                         q.k = trueK;
                         auto report = [&](const std::string& name, const std::vector<int>& cuts) {
                             table[w + name + ", sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(cuts));
-                            if (!a.has("verbose"))
+                            if (!options.verbose)
                                 return;
                             out << "     " << w << name << " sigma " << sigma << " s K=truth cuts:";
                             for (int c : cuts)
@@ -326,7 +315,7 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
                     Score& score = table[w + variant.name];
                     score.f1.push_back(f1(engine.run(q).cuts));
                     score.kError.push_back(suggestion.k - trueK);
-                    if (a.has("verbose") && &variant == &autos.front())
+                    if (options.verbose && &variant == &autos.front())
                         out << "     " << w << suggestion.rationale << '\n';
                 }
             }
@@ -335,9 +324,53 @@ int runEvaluateSplices(const std::vector<std::string>& args, std::ostream& out)
                              + (maxParts > minParts ? "-" + std::to_string(maxParts) : std::string()) + " clips, F1 at 1 s");
         all.merge(table);
     }
-    if (a.positionals().size() > 1)
+    if (options.folders.size() > 1)
         all.print(out, "all subjects");
     return ExitOk;
+}
+
+CommandAction addEvaluateSplicesCommand(CLI::App& app)
+{
+    auto options = std::make_shared<EvaluateSplicesOptions>();
+    CLI::App* command = app.add_subcommand(
+        "evaluate-splices", "Score segmentations on seeded random splices of each subject's clips (known cuts at the junctions)");
+    command->add_option("folders", options->folders, "Subject folders, each one ASF and its AMC clips")->required();
+    command->add_option("--seed", options->seed, "Random seed of the splices")->capture_default_str();
+    command->add_option("--count", options->count, "Splices per folder")->capture_default_str();
+    command->add_option("--clips-per-splice", options->clipsPerSplice, "Clips per splice: M, or A-B for a random count")
+        ->capture_default_str();
+    command->add_option("--max-frames", options->maxFrames, "Leave out clips longer than this many frames")->capture_default_str();
+    command->add_option("--fade", options->fadeSeconds, "Cross-fade at each junction, in seconds")->capture_default_str();
+    // Lists, unlike segment's single --window and --sigma-seconds: one row group per value.
+    command->add_option("--window", options->windowSeconds, "Comma list of feature windows in seconds, one row group each")
+        ->delimiter(',')
+        ->expected(1)
+        ->take_all()
+        ->capture_default_str();
+    command->add_option("--sigma-seconds", options->sigmaSeconds, "Comma list of the fixed-sigma rows' sigmas, in seconds")
+        ->delimiter(',')
+        ->expected(1)
+        ->take_all()
+        ->capture_default_str();
+    options->segmentation.addMinSegment(*command);
+    command->add_option("--k-rule", options->kRule, "Rule of automatic K (default: penalised)")
+        ->check(CLI::IsMember({"separation", "penalised"}));
+    command->add_option("--k-threshold", options->kThreshold, "Threshold of the automatic-K rule")->capture_default_str();
+    command->add_option("--auto-sigmas", options->autoSigmas, "Comma list of automatic sigma's candidates, in seconds")
+        ->delimiter(',')
+        ->expected(1)
+        ->take_all();
+    command->add_option("--objective", options->objectives,
+                        "Comma list of DP objectives (ncut, null, excess, kkm): exact rows for each instead of the engine's")
+        ->delimiter(',')
+        ->expected(1)
+        ->take_all()
+        ->check(CLI::IsMember({"ncut", "null", "excess", "kkm"}));
+    command->add_flag("--sweep", options->sweep, "Rows for a grid of automatic-K rules and thresholds");
+    command->add_flag("--no-baselines", options->noBaselines, "Skip the fixed-sigma rows");
+    command->add_flag("--no-auto", options->noAuto, "Skip the automatic rows");
+    command->add_flag("--verbose", options->verbose, "Print every splice's cuts");
+    return [options](std::ostream& out, std::ostream&) { return runEvaluateSplices(*options, out); };
 }
 
 } // namespace motioncuts::cli

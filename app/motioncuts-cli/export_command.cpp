@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: MIT
-// motioncuts-cli export CLIP.amc --range A:B --out DIR [--format amc|bvh] [--asf FILE] [--force]
-#include "arguments.h"
-#include "clip_options.h"
-#include "command.h"
+// motioncuts-cli export CLIP.amc --range A:B [--range C:D ...] --out DIR [--format amc|bvh] [--asf FILE] [--force]
+#include "export_command.h"
+
+#include "terminal_progress.h"
 
 #include "core/io/amc_writer.h"
 #include "core/io/bvh_writer.h"
 
+#include <CLI/CLI.hpp>
+
 #include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -45,59 +48,89 @@ std::string readBytes(const fs::path& path)
 
 } // namespace
 
-int runExport(const std::vector<std::string>& args, std::ostream& out)
+int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err)
 {
-    const Arguments arguments(args, {"range", "out", "format", "asf", "fps"}, {"force"});
-    if (arguments.positionals().size() != 1)
-        throw UsageError{"export needs exactly one CLIP.amc"};
-    const auto [first, last] = parseRange(arguments.required("range"));
-    const fs::path folder = arguments.required("out");
-    const std::string format = arguments.value("format").value_or("amc");
-    if (format != "amc" && format != "bvh")
-        throw UsageError{"--format must be amc or bvh, got '" + format + "'"};
-    const bool force = arguments.has("force");
+    if (options.ranges.empty())
+        throw UsageError{"export needs at least one --range"};
+    std::vector<std::pair<int, int>> ranges;
+    for (const std::string& text : options.ranges)
+        ranges.push_back(parseRange(text));
+    const fs::path folder = options.outFolder;
+    if (options.format != "amc" && options.format != "bvh")
+        throw UsageError{"--format must be amc or bvh, got '" + options.format + "'"};
+    const bool force = options.force;
 
-    const std::string amcPath = arguments.positionals()[0];
-    const Clip clip = loadClipFrom(arguments, amcPath);
+    const std::string& amcPath = options.clipPath;
+    const Clip clip = options.clip.load(amcPath);
     const Motion& motion = clip.motion;
     const int lastFrame = motion.firstFrame + motion.frameCount() - 1;
-    if (first > last)
-        throw std::runtime_error("--range " + std::to_string(first) + ":" + std::to_string(last)
-                                 + ": the first frame is after the last");
-    if (first < motion.firstFrame || last > lastFrame)
-        throw std::runtime_error("--range " + std::to_string(first) + ":" + std::to_string(last) + " is outside "
-                                 + amcPath + ", which has frames " + std::to_string(motion.firstFrame) + " to "
-                                 + std::to_string(lastFrame));
+    const std::string stem = fs::path(amcPath).stem().string();
+    auto targetOf = [&](std::pair<int, int> range) {
+        return folder / (stem + "_" + std::to_string(range.first) + "-" + std::to_string(range.second) + "." + options.format);
+    };
+    // Every range is checked before anything is written, so a refused export writes nothing.
+    for (const auto& [first, last] : ranges) {
+        if (first > last)
+            throw std::runtime_error("--range " + std::to_string(first) + ":" + std::to_string(last)
+                                     + ": the first frame is after the last");
+        if (first < motion.firstFrame || last > lastFrame)
+            throw std::runtime_error("--range " + std::to_string(first) + ":" + std::to_string(last) + " is outside "
+                                     + amcPath + ", which has frames " + std::to_string(motion.firstFrame) + " to "
+                                     + std::to_string(lastFrame));
+        if (!force && fs::exists(targetOf({first, last})))
+            throw std::runtime_error(targetOf({first, last}).string() + " exists; pass --force to overwrite");
+    }
 
     std::error_code ec;
     fs::create_directories(folder, ec);
     if (ec)
         throw std::runtime_error("cannot create output folder '" + folder.string() + "': " + ec.message());
 
-    const std::string base = fs::path(amcPath).stem().string() + "_" + std::to_string(first) + "-" + std::to_string(last);
-    const int firstRow = first - motion.firstFrame;
-    const int lastRow = last - motion.firstFrame;
-    if (format == "bvh") {
-        const fs::path target = folder / (base + ".bvh");
-        BvhWriter::write(target, clip, firstRow, lastRow, {force, BvhLengthUnit::Metres});
-        out << "wrote " << target.string() << " (" << (last - first + 1) << " frames, metres)\n";
-        return ExitOk;
+    TerminalProgress progress("export", err, TerminalProgress::stderrIsTerminal() && ranges.size() > 1);
+    for (size_t i = 0; i < ranges.size(); ++i) {
+        const auto [first, last] = ranges[i];
+        const fs::path target = targetOf(ranges[i]);
+        const int firstRow = first - motion.firstFrame;
+        const int lastRow = last - motion.firstFrame;
+        if (options.format == "bvh") {
+            BvhWriter::write(target, clip, firstRow, lastRow, {force, BvhLengthUnit::Metres});
+            progress.message("wrote " + target.string() + " (" + std::to_string(last - first + 1) + " frames, metres)", out);
+        } else {
+            // The ASF keeps its own name, so exports of several ranges share one skeleton file and
+            // findAsfFor("86_01_100-250.amc") finds "86.asf" again.
+            const std::string base = target.stem().string();
+            const fs::path asfTarget = folder / (clip.asfPath.empty() ? fs::path(base + ".asf") : fs::path(clip.asfPath).filename());
+            // An identical skeleton already in the folder (an earlier export) is kept as it is.
+            const bool asfPresent = !clip.asfPath.empty() && fs::exists(asfTarget)
+                                    && (fs::equivalent(asfTarget, clip.asfPath, ec) || readBytes(asfTarget) == readBytes(clip.asfPath));
+            if (!asfPresent)
+                AmcWriter::copyAsf(asfTarget, clip, {force});
+            AmcWriter::write(target, clip, firstRow, lastRow, {force});
+            progress.message("wrote " + target.string() + " (" + std::to_string(last - first + 1) + " frames) and "
+                                 + asfTarget.string(),
+                             out);
+        }
+        progress.update(double(i + 1) / double(ranges.size()));
     }
-
-    const fs::path target = folder / (base + ".amc");
-    // The ASF keeps its own name, so exports of several ranges share one skeleton file and
-    // findAsfFor("86_01_100-250.amc") finds "86.asf" again.
-    const fs::path asfTarget = folder / (clip.asfPath.empty() ? fs::path(base + ".asf") : fs::path(clip.asfPath).filename());
-    if (!force && fs::exists(target))
-        throw std::runtime_error(target.string() + " exists; pass --force to overwrite");
-    // An identical skeleton already in the folder (an earlier export) is kept as it is.
-    const bool asfPresent = !clip.asfPath.empty() && fs::exists(asfTarget)
-                            && (fs::equivalent(asfTarget, clip.asfPath, ec) || readBytes(asfTarget) == readBytes(clip.asfPath));
-    if (!asfPresent)
-        AmcWriter::copyAsf(asfTarget, clip, {force});
-    AmcWriter::write(target, clip, firstRow, lastRow, {force});
-    out << "wrote " << target.string() << " (" << (last - first + 1) << " frames) and " << asfTarget.string() << '\n';
+    progress.finish();
     return ExitOk;
+}
+
+CommandAction addExportCommand(CLI::App& app)
+{
+    auto options = std::make_shared<ExportOptions>();
+    CLI::App* command = app.add_subcommand("export", "Write frame ranges of a clip as AMC (with its ASF) or BVH files");
+    command->add_option("clip", options->clipPath, "The clip (.amc)")->required();
+    command->add_option("--range", options->ranges,
+                        "FIRST:LAST source frame numbers, inclusive; repeat for several files (CLIP_FIRST-LAST.amc)")
+        ->required()
+        ->expected(1)
+        ->take_all();
+    command->add_option("-o,--out", options->outFolder, "Output folder (created if missing)")->required();
+    command->add_option("--format", options->format, "File format")->capture_default_str()->check(CLI::IsMember({"amc", "bvh"}));
+    options->clip.addTo(*command);
+    command->add_flag("--force", options->force, "Overwrite existing files");
+    return [options](std::ostream& out, std::ostream& err) { return runExport(*options, out, err); };
 }
 
 } // namespace motioncuts::cli

@@ -1,22 +1,57 @@
 // SPDX-License-Identifier: MIT
-// motioncuts-cli info CLIP.amc [--asf FILE] [--fps F]: what is in a clip.
-#include "arguments.h"
-#include "clip_options.h"
-#include "command.h"
+// motioncuts-cli info CLIP.amc [--asf FILE] [--fps F] [--json]: what is in a clip.
+#include "info_command.h"
+
+#include "json_report.h"
 
 #include "core/skeleton/clip.h"
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
+#include <memory>
 #include <ostream>
 
 namespace motioncuts::cli {
 
-int runInfo(const std::vector<std::string>& args, std::ostream& out)
+namespace {
+
+void writeJson(const Clip& clip, std::ostream& out)
 {
-    const Arguments arguments(args, {"asf", "fps"}, {});
-    if (arguments.positionals().size() != 1)
-        throw UsageError{"info needs exactly one CLIP.amc"};
-    const Clip clip = loadClipFrom(arguments, arguments.positionals()[0]);
+    const Skeleton& skeleton = clip.skeleton;
+    const Motion& motion = clip.motion;
+    nlohmann::ordered_json bones = nlohmann::ordered_json::array();
+    for (const Bone& bone : skeleton.bones) {
+        nlohmann::ordered_json dofs = nlohmann::ordered_json::array();
+        for (Channel dof : bone.dofs)
+            dofs.push_back(std::string(channelName(dof)));
+        bones.push_back({{"name", bone.name},
+                         {"parent", bone.parent < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(skeleton.bones[size_t(bone.parent)].name)},
+                         {"dofs", dofs}});
+    }
+    writeJsonReport(out, {{"clip", clip.amcPath},
+                          {"asf", clip.asfPath},
+                          {"skeleton", skeleton.name},
+                          {"dofs", skeleton.channelCount()},
+                          {"frames", motion.frameCount()},
+                          {"first_frame", motion.firstFrame},
+                          {"last_frame", motion.firstFrame + motion.frameCount() - 1},
+                          {"fps", motion.fps},
+                          {"duration_seconds", motion.durationSeconds()},
+                          {"angles", motion.anglesInDegrees ? "degrees" : "radians"},
+                          {"bones", bones}});
+}
+
+} // namespace
+
+int runInfo(const InfoOptions& options, std::ostream& out)
+{
+    const Clip clip = options.clip.load(options.clipPath);
+    if (options.json) {
+        writeJson(clip, out);
+        return ExitOk;
+    }
     const Skeleton& skeleton = clip.skeleton;
     const Motion& motion = clip.motion;
 
@@ -43,6 +78,16 @@ int runInfo(const std::vector<std::string>& args, std::ostream& out)
         out << '\n';
     }
     return ExitOk;
+}
+
+CommandAction addInfoCommand(CLI::App& app)
+{
+    auto options = std::make_shared<InfoOptions>();
+    CLI::App* command = app.add_subcommand("info", "Describe a clip: skeleton, bones and their degrees of freedom, frames, rate");
+    command->add_option("clip", options->clipPath, "The clip (.amc)")->required();
+    options->clip.addTo(*command);
+    command->add_flag("--json", options->json, "Write the report as a JSON object");
+    return [options](std::ostream& out, std::ostream&) { return runInfo(*options, out); };
 }
 
 } // namespace motioncuts::cli

@@ -1,27 +1,26 @@
 // SPDX-License-Identifier: MIT
 // motioncuts-cli make-demo --out DIR [--force]: writes the generated demo clip.
-#include "arguments.h"
-#include "command.h"
+#include "make_demo_command.h"
 
 #include "core/io/amc_writer.h"
 #include "core/io/asf_writer.h"
 #include "core/io/cuts_writer.h"
 #include "core/io/demo_clip.h"
 
+#include <CLI/CLI.hpp>
+
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 
 namespace motioncuts::cli {
 
-int runMakeDemo(const std::vector<std::string>& args, std::ostream& out)
+int runMakeDemo(const MakeDemoOptions& makeDemo, std::ostream& out)
 {
     namespace fs = std::filesystem;
-    const Arguments arguments(args, {"out"}, {"force"});
-    if (!arguments.positionals().empty())
-        throw UsageError{"make-demo takes no positional arguments"};
-    const fs::path folder = arguments.required("out");
-    const WriteOptions options{arguments.has("force")};
+    const fs::path folder = makeDemo.outFolder;
+    const WriteOptions options{makeDemo.force};
     const fs::path asf = folder / "demo.asf";
     const fs::path amc = folder / "demo.amc";
     const fs::path truth = folder / "demo_groundtruth.csv";
@@ -42,6 +41,15 @@ int runMakeDemo(const std::vector<std::string>& args, std::ostream& out)
     out << "wrote " << asf.string() << ", " << amc.string() << " (" << clip.motion.frameCount() << " frames at "
         << clip.motion.fps << " fps) and " << truth.string() << '\n';
     return ExitOk;
+}
+
+CommandAction addMakeDemoCommand(CLI::App& app)
+{
+    auto options = std::make_shared<MakeDemoOptions>();
+    CLI::App* command = app.add_subcommand("make-demo", "Write the generated demo clip and its ground truth (as in data/)");
+    command->add_option("-o,--out", options->outFolder, "Output folder (created if missing)")->required();
+    command->add_flag("--force", options->force, "Overwrite existing files");
+    return [options](std::ostream& out, std::ostream&) { return runMakeDemo(*options, out); };
 }
 
 } // namespace motioncuts::cli

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
-#include "arguments.h"
-#include "clip_options.h"
-#include "command.h"
+// motioncuts-cli segment CLIP.amc -o cuts.csv|cuts.json|- [segmentation options]
+#include "segment_command.h"
+
+#include "terminal_progress.h"
 
 #include "core/engine/memory_estimate.h"
 #include "core/engine/result_export.h"
 #include "core/engine/segmentation_engine.h"
 #include "core/io/atomic_file_writer.h"
 #include "core/io/cuts_writer.h"
+
+#include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <cstdlib>
@@ -18,9 +21,11 @@
 #endif
 
 #include <filesystem>
-#include <iostream>
+#include <fstream>
 #include <limits>
 #include <memory>
+#include <ostream>
+#include <stdexcept>
 #include <system_error>
 
 namespace motioncuts::cli {
@@ -66,54 +71,117 @@ void preferHugePages(std::size_t bytes)
 #endif
 }
 
+/// A private temporary folder, removed with everything in it when destroyed.
+class TemporaryFolder {
+public:
+    TemporaryFolder()
+    {
+        std::string pattern = (std::filesystem::temp_directory_path() / "motioncuts-XXXXXX").string();
+        if (!::mkdtemp(pattern.data()))
+            throw std::runtime_error("cannot create a temporary folder in " + std::filesystem::temp_directory_path().string());
+        m_path = pattern;
+    }
+    ~TemporaryFolder()
+    {
+        std::error_code ec;
+        std::filesystem::remove_all(m_path, ec);
+    }
+    TemporaryFolder(const TemporaryFolder&) = delete;
+    TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+    const std::filesystem::path& path() const { return m_path; }
+
+private:
+    std::filesystem::path m_path;
+};
+
+/// csv or json, from --format and the file name; throws UsageError when neither tells or
+/// they disagree.
+std::string cutListFormat(const SegmentOptions& options)
+{
+    if (options.outPath == "-")
+        return options.format.empty() ? "csv" : options.format;
+    const std::string extension = std::filesystem::path(options.outPath).extension().string();
+    const std::string named = extension == ".csv" ? "csv" : extension == ".json" ? "json" : "";
+    if (named.empty() && options.format.empty())
+        throw UsageError{"--out must end in .csv or .json (or give --format), got '" + options.outPath + "'"};
+    if (!named.empty() && !options.format.empty() && named != options.format)
+        throw UsageError{"--format " + options.format + " contradicts the file name '" + options.outPath + "'"};
+    return named.empty() ? options.format : named;
+}
+
 } // namespace
 
-int runSegment(const std::vector<std::string>& args, std::ostream& out)
+int runSegment(const SegmentOptions& options, std::ostream& out, std::ostream& err)
 {
-    const Arguments a(args, {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment", "window", "export-graph"},
-                      {"auto", "auto-sigma", "auto-k", "no-refine", "force"});
-    if (a.positionals().size() != 1)
-        throw UsageError{"segment takes exactly one CLIP.amc"};
-    const std::string outPath = a.required("out");
-    const std::string extension = std::filesystem::path(outPath).extension().string();
-    if (extension != ".csv" && extension != ".json")
-        throw UsageError{"--out must end in .csv or .json, got '" + outPath + "'"};
-
-    const SegmentationParams params = segmentationParamsFrom(a);
+    const std::string format = cutListFormat(options);
+    const bool toStdout = options.outPath == "-";
+    const SegmentationParams params = options.segmentation.params();
     {
         // The file's text and the motion decoded from it (~0.6 bytes per byte of text) from
-        // huge pages too; unreadable paths are reported by loadClipFrom.
+        // huge pages too; unreadable paths are reported by ClipOptions::load.
         std::error_code ec;
-        const auto bytes = std::filesystem::file_size(a.positionals()[0], ec);
+        const auto bytes = std::filesystem::file_size(options.clipPath, ec);
         if (!ec)
             preferHugePages(std::size_t(bytes) * 2);
     }
-    const auto clip = std::make_shared<const Clip>(loadClipFrom(a, a.positionals()[0]));
+    const auto clip = std::make_shared<const Clip>(options.clip.load(options.clipPath));
     preferHugePages(estimateSegmentationMemory(*clip, params).totalBytes());
     SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
-    const SegmentationResult result = engine.run(params);
+    TerminalProgress progress("segment", err, TerminalProgress::stderrIsTerminal());
+    const SegmentationResult result = engine.run(params, [&progress](double fraction) { return progress.update(fraction); });
+    progress.finish();
     if (result.status == SegmentationStatus::Cancelled)
         throw std::runtime_error("segmentation was cancelled");
 
-    if (const auto graphPath = a.value("export-graph"))
-        writeGraph(*graphPath, *engine.graph(result.params), a.has("force"));
+    if (!options.graphPath.empty())
+        writeGraph(options.graphPath, *engine.graph(result.params), options.force);
 
     const Motion& motion = clip->motion;
     const auto segments = toCutSegments(result, motion.firstFrame, motion.frameNumber(motion.frameCount() - 1));
-    WriteOptions options;
-    options.overwrite = a.has("force");
-    if (extension == ".csv")
-        writeCutsCsv(outPath, segments, options);
-    else
-        writeCutsJson(outPath, segments, describeResult(result, clip->amcPath, motion.fps), options);
+    auto write = [&](const std::filesystem::path& path, bool overwrite) {
+        WriteOptions writeOptions;
+        writeOptions.overwrite = overwrite;
+        if (format == "csv")
+            writeCutsCsv(path, segments, writeOptions);
+        else
+            writeCutsJson(path, segments, describeResult(result, clip->amcPath, motion.fps), writeOptions);
+    };
+    if (toStdout) {
+        // Through the same writer into a private file, so stdout holds exactly the file's bytes.
+        const TemporaryFolder folder;
+        const std::filesystem::path path = folder.path() / ("cuts." + format);
+        write(path, false);
+        std::ifstream in(path, std::ios::binary);
+        out << in.rdbuf() << std::flush;
+    } else {
+        write(options.outPath, options.force);
+    }
 
-    out << segments.size() << " segments (" << methodName(result.params.method) << ", sigma "
-        << result.params.sigmaFrames << " frames = " << result.params.sigmaSeconds() << " s at "
-        << result.params.workingFps << " fps, K " << result.params.k << ", Ncut " << result.ncutValue << ", "
-        << result.seconds * 1000.0 << " ms) -> " << outPath << '\n';
+    (toStdout ? err : out) << segments.size() << " segments (" << methodName(result.params.method) << ", sigma "
+                           << result.params.sigmaFrames << " frames = " << result.params.sigmaSeconds() << " s at "
+                           << result.params.workingFps << " fps, K " << result.params.k << ", Ncut " << result.ncutValue
+                           << ", " << result.seconds * 1000.0 << " ms) -> " << (toStdout ? "stdout" : options.outPath) << '\n';
     for (const std::string& warning : result.warnings)
-        std::cerr << "warning: " << warning << '\n';
+        err << "warning: " << warning << '\n';
     return ExitOk;
+}
+
+CommandAction addSegmentCommand(CLI::App& app)
+{
+    auto options = std::make_shared<SegmentOptions>();
+    CLI::App* command = app.add_subcommand("segment", "Segment a clip into behaviours and write the cut list");
+    command->add_option("clip", options->clipPath, "The clip (.amc)")->required();
+    command->add_option("-o,--out", options->outPath, "Cut list to write: FILE.csv, FILE.json, or - for standard output")
+        ->required();
+    command->add_option("--format", options->format, "Cut-list format when the file name does not tell (default for -: csv)")
+        ->check(CLI::IsMember({"csv", "json"}));
+    options->segmentation.addAll(*command);
+    options->clip.addTo(*command);
+    command->add_option("--export-graph", options->graphPath,
+                        "Also write the similarity graph W: int32 N, int32 bandwidth, then the upper band row by row "
+                        "as float32");
+    command->add_flag("--force", options->force, "Overwrite existing files");
+    return [options](std::ostream& out, std::ostream& err) { return runSegment(*options, out, err); };
 }
 
 } // namespace motioncuts::cli
