@@ -17,17 +17,19 @@ namespace motioncuts::cli {
 
 namespace {
 
+using Json = nlohmann::ordered_json;
+
 void writeJson(const Clip& clip, std::ostream& out)
 {
     const Skeleton& skeleton = clip.skeleton;
     const Motion& motion = clip.motion;
-    nlohmann::ordered_json bones = nlohmann::ordered_json::array();
+    Json bones = Json::array();
     for (const Bone& bone : skeleton.bones) {
-        nlohmann::ordered_json dofs = nlohmann::ordered_json::array();
+        Json dofs = Json::array();
         for (Channel dof : bone.dofs)
             dofs.push_back(std::string(channelName(dof)));
         bones.push_back({{"name", bone.name},
-                         {"parent", bone.parent < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(skeleton.bones[size_t(bone.parent)].name)},
+                         {"parent", bone.parent < 0 ? Json() : Json(skeleton.bones[size_t(bone.parent)].name)},
                          {"dofs", dofs}});
     }
     writeJsonReport(out, {{"clip", clip.amcPath},

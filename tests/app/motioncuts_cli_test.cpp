@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Tests app/motioncuts-cli (info, export, make-demo, segment, evaluate, batch) through the built binary.
+// Tests app/motioncuts-cli (info, export, make-demo, segment, evaluate, batch, bench) through the
+// built binary; the in-process CommandLine lists the options every --help must show.
+#include "command_line.h"
+
 #include "core/io/amc_reader.h"
 #include "core/io/clip_loader.h"
 #include "core/io/ground_truth_reader.h"
@@ -7,12 +10,16 @@
 #include "tests/support/read_bytes.h"
 #include "tests/support/shared_data.h"
 
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -280,6 +287,326 @@ TEST_F(CliTest, BatchIsResumableAndReportsABadClipWithoutStopping)
     const CliRun second = run("batch " + quoted(input) + " --out " + quoted(output) + " --k 6");
     EXPECT_CONTAINS(readBytes(output / "summary.csv"), "good/demo.amc,skipped,");
     EXPECT_CONTAINS(second.out, "1 already done");
+}
+
+} // namespace
+} // namespace motioncuts
+
+namespace motioncuts {
+namespace {
+
+// ---- the generated command line: help, version, usage errors ---------------------------
+
+using Json = nlohmann::json;
+
+/// Every command as the CLI11 app declares it, so the tests follow the declarations.
+std::vector<const CLI::App*> declaredCommands(cli::CommandLine& commandLine)
+{
+    std::vector<const CLI::App*> commands;
+    for (const CLI::App* command : commandLine.app().get_subcommands({}))
+        commands.push_back(command);
+    return commands;
+}
+
+TEST_F(CliTest, EveryCommandIsDeclared)
+{
+    cli::CommandLine commandLine;
+    std::vector<std::string> names;
+    for (const CLI::App* command : declaredCommands(commandLine))
+        names.push_back(command->get_name());
+    EXPECT_EQ(names, (std::vector<std::string>{"info", "export", "segment", "evaluate", "evaluate-splices", "batch", "bench",
+                                               "make-demo"}));
+}
+
+TEST_F(CliTest, HelpOfEveryCommandListsEveryDeclaredOption)
+{
+    cli::CommandLine commandLine;
+    const CliRun top = run("--help");
+    ASSERT_EQ(top.exitCode, 0) << top.err;
+    EXPECT_EQ(top.err, "");
+    EXPECT_CONTAINS(top.out, "--version");
+    EXPECT_EQ(run("help").out, top.out);
+    for (const CLI::App* command : declaredCommands(commandLine)) {
+        SCOPED_TRACE(command->get_name());
+        EXPECT_CONTAINS(top.out, "  " + command->get_name() + " ");
+        const CliRun help = run(command->get_name() + " --help");
+        ASSERT_EQ(help.exitCode, 0) << help.err;
+        EXPECT_EQ(help.err, "");
+        EXPECT_EQ(help.out.rfind(command->get_description() + "\nUsage: motioncuts-cli " + command->get_name(), 0), 0u) << help.out;
+        const auto options = command->get_options();
+        EXPECT_GT(options.size(), 1u); // more than --help
+        for (const CLI::Option* option : options) {
+            if (option->get_positional()) {
+                EXPECT_CONTAINS(help.out, "  " + option->get_name() + " ");
+                continue;
+            }
+            for (const std::string& name : option->get_lnames())
+                EXPECT_CONTAINS(help.out, "--" + name + " ");
+            for (const std::string& name : option->get_snames())
+                EXPECT_CONTAINS(help.out, "-" + name + ",");
+            EXPECT_FALSE(option->get_description().empty()) << option->get_name() << " has no help text";
+        }
+    }
+}
+
+/// The options each command read before CLI11 (the old parser's lists): none may be lost.
+TEST_F(CliTest, EveryOptionTheOldParserAcceptedIsStillDeclared)
+{
+    const std::map<std::string, std::vector<std::string>> accepted = {
+        {"info", {"asf", "fps"}},
+        {"export", {"range", "out", "format", "asf", "fps", "force"}},
+        {"segment", {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment",
+                     "window", "export-graph", "auto", "auto-sigma", "auto-k", "no-refine", "force"}},
+        {"evaluate", {"gt", "trial", "asf", "fps", "working-fps", "sigma", "k", "min-segment", "window", "sweep-sigma", "no-auto"}},
+        {"evaluate-splices", {"seed", "count", "clips-per-splice", "max-frames", "fade", "window", "min-segment", "sigma-seconds",
+                              "k-rule", "k-threshold", "auto-sigmas", "objective", "sweep", "no-baselines", "no-auto", "verbose"}},
+        {"batch", {"out", "jobs", "shard", "sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "min-segment",
+                   "window", "asf", "auto", "auto-sigma", "auto-k", "no-refine"}},
+        {"bench", {"asf", "fps", "working-fps", "sigma", "sigma-seconds", "k", "repeats", "splice", "frames", "features",
+                   "write-splice", "baselines", "skip-spectral"}},
+        {"make-demo", {"out", "force"}},
+    };
+    cli::CommandLine commandLine;
+    for (const auto& [name, options] : accepted)
+        for (const std::string& option : options)
+            EXPECT_NE(commandLine.app().get_subcommand(name)->get_option_no_throw("--" + option), nullptr) << name << " --" << option;
+    // The conventional short options.
+    for (const char* name : {"segment", "export", "batch", "make-demo"})
+        EXPECT_NE(commandLine.app().get_subcommand(name)->get_option_no_throw("-o"), nullptr) << name;
+    EXPECT_NE(commandLine.app().get_subcommand("segment")->get_option_no_throw("-k"), nullptr);
+    EXPECT_NE(commandLine.app().get_subcommand("batch")->get_option_no_throw("-j"), nullptr);
+}
+
+TEST_F(CliTest, VersionIsTheProjectVersion)
+{
+    const CliRun r = run("--version");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.out, std::string("motioncuts-cli ") + MOTIONCUTS_VERSION + "\n");
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(cli::CommandLine::versionText(), std::string("motioncuts-cli ") + MOTIONCUTS_VERSION);
+}
+
+TEST_F(CliTest, UsageErrorsExitWithTwoAndExplainOnStderr)
+{
+    const std::string demo = quoted(test::demoDataDir() / "demo.amc");
+    const CliRun unknown = run("segment " + demo + " -o " + quoted(m_dir / "a.csv") + " --bogus");
+    EXPECT_EQ(unknown.exitCode, 2);
+    EXPECT_EQ(unknown.out, "");
+    EXPECT_CONTAINS(unknown.err, "--bogus");
+    EXPECT_CONTAINS(unknown.err, "motioncuts-cli segment --help");
+    EXPECT_FALSE(fs::exists(m_dir / "a.csv"));
+
+    const CliRun missing = run("segment " + demo);
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_CONTAINS(missing.err, "--out is required");
+    EXPECT_CONTAINS(run("evaluate " + demo).err, "--gt is required");
+    EXPECT_CONTAINS(run("export " + demo + " -o " + quoted(m_dir)).err, "--range is required");
+
+    // Values are checked where they are declared.
+    for (const char* bad : {"-k 0", "--k x", "--sigma -1", "--sigma-seconds 0", "--fps 0", "--working-fps abc",
+                            "--min-segment -1", "--method magic", "--features none", "--format xml"}) {
+        const CliRun r = run("segment " + demo + " -o - " + bad);
+        EXPECT_EQ(r.exitCode, 2) << bad;
+        EXPECT_EQ(r.out, "") << bad;
+        EXPECT_FALSE(r.err.empty()) << bad;
+    }
+    EXPECT_EQ(run("batch " + quoted(m_dir) + " -o " + quoted(m_dir / "out") + " --shard 2/2").exitCode, 2);
+    EXPECT_EQ(run("evaluate-splices --objective ncut,bogus " + quoted(m_dir)).exitCode, 2);
+    EXPECT_EQ(run("evaluate-splices --window 1,x " + quoted(m_dir)).exitCode, 2);
+}
+
+// ---- shell-friendly output --------------------------------------------------------------
+
+TEST_F(CliTest, SegmentToStdoutWritesExactlyTheFile)
+{
+    const std::string demo = quoted(test::demoDataDir() / "demo.amc");
+    const CliRun file = run("segment " + demo + " -k 6 -o " + quoted(m_dir / "cuts.csv"));
+    ASSERT_EQ(file.exitCode, 0) << file.err;
+    const CliRun piped = run("segment " + demo + " -k 6 -o -");
+    ASSERT_EQ(piped.exitCode, 0) << piped.err;
+    EXPECT_EQ(piped.out, readBytes(m_dir / "cuts.csv"));
+    EXPECT_EQ(piped.out.rfind("start_frame,end_frame,label\n", 0), 0u) << piped.out;
+    EXPECT_CONTAINS(piped.err, "6 segments"); // the summary moves to stderr
+    EXPECT_CONTAINS(file.out, "6 segments");
+    EXPECT_EQ(run("segment " + demo + " -k 6 -o - --format csv").out, piped.out);
+
+    // JSON: the same document but for the run time.
+    ASSERT_EQ(run("segment " + demo + " -k 6 -o " + quoted(m_dir / "cuts.json")).exitCode, 0);
+    const CliRun json = run("segment " + demo + " -k 6 -o - --format json");
+    ASSERT_EQ(json.exitCode, 0) << json.err;
+    Json fromFile = Json::parse(readBytes(m_dir / "cuts.json"));
+    Json fromStdout = Json::parse(json.out);
+    ASSERT_TRUE(fromStdout.contains("seconds"));
+    fromFile.erase("seconds");
+    fromStdout.erase("seconds");
+    EXPECT_EQ(fromStdout, fromFile);
+    EXPECT_EQ(fromStdout["segments"].size(), 6u);
+}
+
+TEST_F(CliTest, FormatChoosesTheCutListWhenTheNameDoesNot)
+{
+    const std::string demo = quoted(test::demoDataDir() / "demo.amc");
+    const CliRun r = run("segment " + demo + " -k 4 -o " + quoted(m_dir / "cuts.out") + " --format json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(Json::parse(readBytes(m_dir / "cuts.out"))["k"], 4);
+    EXPECT_EQ(run("segment " + demo + " -o " + quoted(m_dir / "cuts.out") + " --force").exitCode, 2) << "no format";
+    const CliRun contradiction = run("segment " + demo + " -o " + quoted(m_dir / "cuts.csv") + " --format json");
+    EXPECT_EQ(contradiction.exitCode, 2);
+    EXPECT_CONTAINS(contradiction.err, "contradicts");
+}
+
+TEST_F(CliTest, InfoJson)
+{
+    const CliRun r = run("info " + quoted(test::demoDataDir() / "demo.amc") + " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Json info = Json::parse(r.out);
+    EXPECT_EQ(info["skeleton"], "MotionCutsDemo");
+    EXPECT_EQ(info["frames"], 4320);
+    EXPECT_EQ(info["first_frame"], 1);
+    EXPECT_EQ(info["last_frame"], 4320);
+    EXPECT_EQ(info["fps"], 120.0);
+    EXPECT_DOUBLE_EQ(info["duration_seconds"].get<double>(), 36.0);
+    EXPECT_EQ(info["asf"], (test::demoDataDir() / "demo.asf").string());
+    ASSERT_TRUE(info["bones"].is_array());
+    const Clip clip = loadClip((test::demoDataDir() / "demo.amc").string());
+    ASSERT_EQ(info["bones"].size(), clip.skeleton.bones.size());
+    EXPECT_EQ(info["bones"][0]["name"], "root");
+    EXPECT_TRUE(info["bones"][0]["parent"].is_null());
+    EXPECT_EQ(info["bones"][0]["dofs"], (Json{"tx", "ty", "tz", "rx", "ry", "rz"}));
+    EXPECT_EQ(info["dofs"], clip.skeleton.channelCount());
+}
+
+TEST_F(CliTest, JsonStaysValidWhenANameIsNotUtf8)
+{
+    // A file name with a byte that is not UTF-8 (Latin-1 e-acute).
+    const fs::path odd = m_dir / "d\xe9mo.amc";
+    fs::copy_file(test::demoDataDir() / "demo.amc", odd);
+    const CliRun r = run("info " + quoted(odd) + " --asf " + quoted(test::demoDataDir() / "demo.asf") + " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    Json info;
+    ASSERT_NO_THROW(info = Json::parse(r.out)) << r.out;
+    EXPECT_CONTAINS(info["clip"].get<std::string>(), "d\xef\xbf\xbdmo.amc"); // U+FFFD in its place
+}
+
+TEST_F(CliTest, EvaluateJson)
+{
+    const CliRun r = run("evaluate --no-auto --json --trial demo --gt " + quoted(test::demoDataDir() / "demo_groundtruth.csv") + " "
+                         + quoted(test::demoDataDir() / "demo.amc"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Json report = Json::parse(r.out);
+    ASSERT_EQ(report["clips"].size(), 1u);
+    const Json& clip = report["clips"][0];
+    EXPECT_EQ(clip["trial"], "demo");
+    EXPECT_EQ(clip["frames"], 4320);
+    const GroundTruth truth = GroundTruthReader::readCutsCsv((test::demoDataDir() / "demo_groundtruth.csv").string());
+    EXPECT_EQ(clip["true_cuts"].size(), truth.cuts.size());
+    ASSERT_EQ(clip["tables"].size(), 1u); // no paper settings for "demo", no automatic rows
+    const Json& table = clip["tables"][0];
+    EXPECT_EQ(table["title"], "K = ground truth's segment count");
+    EXPECT_EQ(table["k"], int(truth.segments.size()));
+    std::vector<std::string> methods;
+    for (const Json& row : table["rows"]) {
+        methods.push_back(row["method"]);
+        EXPECT_EQ(row["cuts"].size(), row["cut_count"].get<size_t>());
+        EXPECT_EQ(row["k"], int(truth.segments.size()));
+        for (const char* score : {"precision", "recall", "f1"}) {
+            EXPECT_GE(row[score].get<double>(), 0.0);
+            EXPECT_LE(row[score].get<double>(), 100.0);
+        }
+    }
+    for (const char* method : {"spectral (paper)", "exact (default)", "pca", "ppca", "gmm"})
+        EXPECT_NE(std::find(methods.begin(), methods.end(), method), methods.end()) << method;
+    // The default method finds the demo's behaviours, as the text table shows.
+    for (const Json& row : table["rows"]) {
+        if (row["method"] == "exact (default)") {
+            EXPECT_GE(row["f1"].get<double>(), 80.0);
+        }
+    }
+}
+
+TEST_F(CliTest, BenchJson)
+{
+    const CliRun r = run("bench " + quoted(test::demoDataDir() / "demo.amc") + " --repeats 1 -k 5 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Json report = Json::parse(r.out);
+    EXPECT_EQ(report["frames"], 4320);
+    EXPECT_EQ(report["k"], 5);
+    EXPECT_EQ(report["repeats"], 1);
+    std::vector<std::string> stages;
+    for (const Json& stage : report["stages"]) {
+        stages.push_back(stage["stage"]);
+        EXPECT_GE(stage["ms"].get<double>(), 0.0);
+    }
+    for (const char* stage : {"read AMC", "features", "exact ncut (DP)", "end to end (fresh engine)", "K change (cached W)"})
+        EXPECT_NE(std::find(stages.begin(), stages.end(), stage), stages.end()) << stage;
+    EXPECT_GT(report["peak_resident_mb"].get<long>(), 0);
+}
+
+// ---- batch: automatic defaults, shards -------------------------------------------------
+
+/// `count` copies of the demo clip, each in its own folder under `root`.
+void copyDemos(const fs::path& root, int count)
+{
+    for (int i = 0; i < count; ++i) {
+        const fs::path folder = root / ("take" + std::to_string(i));
+        fs::create_directories(folder);
+        fs::copy_file(test::demoDataDir() / "demo.amc", folder / "demo.amc");
+        fs::copy_file(test::demoDataDir() / "demo.asf", folder / "demo.asf");
+    }
+}
+
+TEST_F(CliTest, BatchChoosesSigmaAndKPerClipUnlessGiven)
+{
+    copyDemos(m_dir / "in", 1);
+    const CliRun automatic = run("batch " + quoted(m_dir / "in") + " -o " + quoted(m_dir / "auto"));
+    ASSERT_EQ(automatic.exitCode, 0) << automatic.err;
+    const Json chosen = Json::parse(readBytes(m_dir / "auto" / "take0" / "demo.json"));
+    EXPECT_EQ(chosen["auto_sigma"], true);
+    EXPECT_EQ(chosen["auto_k"], true);
+
+    ASSERT_EQ(run("batch " + quoted(m_dir / "in") + " -o " + quoted(m_dir / "k") + " -k 5").exitCode, 0);
+    const Json fixedK = Json::parse(readBytes(m_dir / "k" / "take0" / "demo.json"));
+    EXPECT_EQ(fixedK["auto_sigma"], true);
+    EXPECT_EQ(fixedK["auto_k"], false);
+    EXPECT_EQ(fixedK["k"], 5);
+    EXPECT_EQ(fixedK["segments"].size(), 5u);
+
+    ASSERT_EQ(run("batch " + quoted(m_dir / "in") + " -o " + quoted(m_dir / "both") + " --sigma-seconds 4 -k 5").exitCode, 0);
+    const Json fixedBoth = Json::parse(readBytes(m_dir / "both" / "take0" / "demo.json"));
+    EXPECT_EQ(fixedBoth["auto_sigma"], false);
+    EXPECT_EQ(fixedBoth["auto_k"], false);
+    EXPECT_EQ(fixedBoth["sigma_frames"], 120.0);
+}
+
+TEST_F(CliTest, BatchShardSummariesConcatenateIntoOneCsv)
+{
+    copyDemos(m_dir / "in", 3);
+    const fs::path out = m_dir / "out";
+    for (const char* shard : {"0/2", "1/2"}) {
+        const CliRun r = run("batch " + quoted(m_dir / "in") + " -o " + quoted(out) + " -k 6 --sigma 150 -j 1 --shard " + shard);
+        ASSERT_EQ(r.exitCode, 0) << shard << ": " << r.err;
+    }
+    const std::string first = readBytes(out / "summary-0-of-2.csv");
+    const std::string second = readBytes(out / "summary-1-of-2.csv");
+    EXPECT_EQ(first.rfind("clip,status,frames,segments,seconds,detail\n", 0), 0u) << first;
+    EXPECT_EQ(second.find("clip,status"), std::string::npos) << "only shard 0 writes the header:\n" << second;
+
+    // `cat summary-*` in name order: one header, then one row per clip, all of six fields.
+    std::istringstream all(first + second);
+    std::string line;
+    std::vector<std::string> rows;
+    while (std::getline(all, line))
+        rows.push_back(line);
+    ASSERT_EQ(rows.size(), 4u) << first << second;
+    EXPECT_EQ(rows[0], "clip,status,frames,segments,seconds,detail");
+    std::set<std::string> clips;
+    for (size_t i = 1; i < rows.size(); ++i) {
+        EXPECT_EQ(std::count(rows[i].begin(), rows[i].end(), ','), 5) << rows[i];
+        EXPECT_EQ(rows[i].find("clip,status"), std::string::npos);
+        clips.insert(rows[i].substr(0, rows[i].find(',')));
+        EXPECT_CONTAINS(rows[i], ",ok,4320,6,");
+    }
+    EXPECT_EQ(clips, (std::set<std::string>{"take0/demo.amc", "take1/demo.amc", "take2/demo.amc"}));
 }
 
 } // namespace
