@@ -2,6 +2,7 @@
 // Tests app/motioncuts-cli (info, export, make-demo, segment, evaluate, batch, bench) through the
 // built binary; the in-process CommandLine lists the options every --help must show.
 #include "command_line.h"
+#include "info_command.h"
 
 #include "core/io/amc_reader.h"
 #include "core/io/clip_loader.h"
@@ -375,6 +376,29 @@ TEST_F(CliTest, EveryOptionTheOldParserAcceptedIsStillDeclared)
         EXPECT_NE(commandLine.app().get_subcommand(name)->get_option_no_throw("-o"), nullptr) << name;
     EXPECT_NE(commandLine.app().get_subcommand("segment")->get_option_no_throw("-k"), nullptr);
     EXPECT_NE(commandLine.app().get_subcommand("batch")->get_option_no_throw("-j"), nullptr);
+}
+
+TEST_F(CliTest, CommandsRunInProcess)
+{
+    const std::string demo = (test::demoDataDir() / "demo.amc").string();
+    std::ostringstream out, err;
+    cli::CommandLine commandLine;
+    ASSERT_EQ(commandLine.run({"info", demo, "--json"}, out, err), 0) << err.str();
+    EXPECT_EQ(Json::parse(out.str())["frames"], 4320);
+
+    // The options struct is the command's whole input: no parsing needed.
+    cli::InfoOptions options;
+    options.clipPath = demo;
+    options.clip.fps = 60.0;
+    std::ostringstream text;
+    EXPECT_EQ(cli::runInfo(options, text), 0);
+    EXPECT_CONTAINS(text.str(), "duration: 72.000 s\n");
+
+    std::ostringstream usageOut, usageErr;
+    cli::CommandLine another;
+    EXPECT_EQ(another.run({"info", demo, "--fps", "fast"}, usageOut, usageErr), 2);
+    EXPECT_EQ(usageOut.str(), "");
+    EXPECT_CONTAINS(usageErr.str(), "--fps");
 }
 
 TEST_F(CliTest, VersionIsTheProjectVersion)
