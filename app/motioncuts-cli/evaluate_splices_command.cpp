@@ -21,7 +21,6 @@
 #include <numeric>
 #include <ostream>
 #include <random>
-#include <sstream>
 
 namespace motioncuts::cli {
 
