@@ -104,13 +104,16 @@ MemoryEstimate estimateSegmentationMemory(const Clip& clip, const SegmentationPa
 
     // Raw columns per set, as FeatureExtractor builds them.
     const int joints = int(skeleton.joints.size());
-    int rotationDofs = 0;
+    int rotatedJoints = 0; // joints below the root with rotation channels: 9 columns each
     for (size_t b = 0; b < skeleton.joints.size(); ++b)
         if (!skeleton.isRootChain(int(b)))
             for (Channel c : skeleton.joints[b].channels)
-                rotationDofs += isRotation(c) ? 1 : 0;
+                if (isRotation(c)) {
+                    ++rotatedJoints;
+                    break;
+                }
     const int others = std::max(joints - 1, 0);
-    const int jointAngleColumns = 2 * rotationDofs + 7 + 3 * others + 4;
+    const int jointAngleColumns = 9 * rotatedJoints + 7 + 3 * others + 4;
     int columns = 0;
     switch (params.featureSet) {
     case FeatureSet::RootDistances: columns = others; break;

@@ -99,48 +99,51 @@ struct PoseSamples {
     std::vector<glm::dvec3> positions; // rows x joints, metres: each joint's tip
     std::vector<glm::dvec3> rootPositions; // the root joint's origin, per row
     std::vector<glm::dmat3> rootRotations;
-    std::vector<double> sines, cosines; // rows x channels (or one row): every rotation channel's
     int joints = 0;
-    int channels = 0;
 };
 
-/// Joint positions and root rotations at `rows`; with `keepSinCos` also every frame's channel
-/// sines and cosines (the joint-angle features reuse them), otherwise one frame's scratch.
+/// Joint tips, the root's origin and its rotation at `rows`. With `rotated`, also each of those
+/// joints' local rotation L_j = G_parent^T G_j, its nine entries written into columns
+/// [9k, 9k + 9) of `angles` for the k-th joint (entry (r, c) at 9k + 3c + r): the rotation
+/// itself, whatever the file's Euler order or rest axes.
 PoseSamples samplePoses(const Clip& clip, const std::vector<int>& rows, const ProgressCallback& progress,
-                        bool keepSinCos)
+                        const std::vector<int>& rotated = {}, Eigen::MatrixXd* angles = nullptr)
 {
     const ForwardKinematics fk(clip.skeleton);
     PoseSamples poses;
     poses.joints = int(clip.skeleton.joints.size());
-    poses.channels = fk.channelCount();
+    const size_t channels = size_t(fk.channelCount());
     poses.positions.resize(rows.size() * size_t(poses.joints));
     poses.rootPositions.resize(rows.size());
     poses.rootRotations.resize(rows.size());
     std::vector<glm::dvec3> origins(size_t(poses.joints));
+    std::vector<glm::dmat3> world(angles ? size_t(poses.joints) : 0);
+    std::vector<double> sines(channels, 0.0), cosines(channels, 1.0);
     const size_t root = size_t(clip.skeleton.rootJoint);
-    const size_t tableRows = keepSinCos ? rows.size() : 1;
-    poses.sines.assign(tableRows * size_t(poses.channels), 0.0);
-    poses.cosines.assign(tableRows * size_t(poses.channels), 1.0);
     for (size_t i = 0; i < rows.size(); ++i) {
         if (i % 256 == 0)
             checkCancelled(progress, 0.5 * double(i) / double(rows.size()));
         const auto frame = clip.motion.frame(rows[i]);
-        const size_t at = keepSinCos ? i * size_t(poses.channels) : 0;
-        const std::span<double> sines(poses.sines.data() + at, size_t(poses.channels));
-        const std::span<double> cosines(poses.cosines.data() + at, size_t(poses.channels));
         fk.sinCos(frame, clip.motion.anglesInDegrees, sines, cosines);
         fk.computeFrame(frame, sines, cosines,
                         std::span<glm::dvec3>(poses.positions.data() + i * size_t(poses.joints), size_t(poses.joints)),
-                        {}, origins);
+                        world, origins);
         poses.rootPositions[i] = origins[root];
         poses.rootRotations[i] = fk.rootRotation(sines, cosines);
+        for (size_t k = 0; angles && k < rotated.size(); ++k) {
+            const Joint& joint = clip.skeleton.joints[size_t(rotated[k])];
+            const glm::dmat3 local = glm::transpose(world[size_t(joint.parent)]) * world[size_t(rotated[k])];
+            for (int c = 0; c < 3; ++c)
+                for (int r = 0; r < 3; ++r)
+                    (*angles)(Eigen::Index(i), Eigen::Index(9 * k + 3 * size_t(c) + size_t(r))) = local[c][r];
+        }
     }
     return poses;
 }
 
 FeatureMatrix rootDistances(const Clip& clip, const std::vector<int>& rows, const ProgressCallback& progress)
 {
-    const PoseSamples poses = samplePoses(clip, rows, progress, false);
+    const PoseSamples poses = samplePoses(clip, rows, progress);
     const int n = int(rows.size());
     const int joints = poses.joints;
     const std::vector<int> others = nonRootJoints(clip.skeleton);
@@ -161,40 +164,25 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
     const Skeleton& skeleton = clip.skeleton;
     const int n = int(rows.size());
 
-    const std::vector<int> offsets = skeleton.channelOffsets();
-    // Three blocks side by side in one matrix: angles | attitude | velocities.
+    // Three blocks side by side in one matrix: rotations | attitude | velocities.
     FeatureMatrix out;
-    std::vector<int> angleChannels;
-    for (size_t b = 0; b < skeleton.joints.size(); ++b) {
-        if (skeleton.isRootChain(int(b)))
+    std::vector<int> rotated; // joints below the root with rotation channels
+    for (size_t j = 0; j < skeleton.joints.size(); ++j) {
+        const Joint& joint = skeleton.joints[j];
+        if (skeleton.isRootChain(int(j)) || std::none_of(joint.channels.begin(), joint.channels.end(), isRotation))
             continue; // the root's attitude is block 2
-        const Joint& bone = skeleton.joints[b];
-        for (size_t d = 0; d < bone.channels.size(); ++d) {
-            if (!isRotation(bone.channels[d]))
-                continue;
-            angleChannels.push_back(offsets[b] + int(d));
-            const std::string name = bone.name + "." + std::string(channelName(bone.channels[d]));
-            out.names.push_back("sin " + name);
-            out.names.push_back("cos " + name);
-        }
+        rotated.push_back(int(j));
+        for (const char* entry : {"00", "10", "20", "01", "11", "21", "02", "12", "22"})
+            out.names.push_back(joint.name + ".L" + entry);
     }
-    const Eigen::Index angleColumns = Eigen::Index(2 * angleChannels.size());
-    const PoseSamples poses = samplePoses(clip, rows, progress, true);
-    const int joints = poses.joints;
+    const Eigen::Index angleColumns = Eigen::Index(9 * rotated.size());
     constexpr Eigen::Index attitudeColumns = 7;
     const std::vector<int> others = nonRootJoints(skeleton);
     const Eigen::Index velocityColumns = Eigen::Index(3 * others.size() + 4);
     out.values.resize(n, angleColumns + attitudeColumns + velocityColumns);
-
-    // Block 1: sin/cos of every non-root rotation dof (wrap-free angle representation), as
-    // computed once for the kinematics.
-    for (size_t c = 0; c < angleChannels.size(); ++c) {
-        const size_t channel = size_t(angleChannels[c]);
-        for (int i = 0; i < n; ++i) {
-            out.values(i, Eigen::Index(2 * c)) = poses.sines[size_t(i) * size_t(poses.channels) + channel];
-            out.values(i, Eigen::Index(2 * c + 1)) = poses.cosines[size_t(i) * size_t(poses.channels) + channel];
-        }
-    }
+    // Block 1: each joint's local rotation matrix, filled by the kinematics pass.
+    const PoseSamples poses = samplePoses(clip, rows, progress, rotated, &out.values);
+    const int joints = poses.joints;
 
     // Block 2: root attitude in the heading frame and root height.
     out.names.insert(out.names.end(), {"root up.x", "root up.y", "root up.z", "root fwd.x", "root fwd.y", "root fwd.z", "root height"});

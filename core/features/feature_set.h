@@ -9,7 +9,7 @@ namespace motioncuts {
 /// Per-frame feature sets.
 enum class FeatureSet {
     RootDistances, ///< the paper's F^k: distance from the root to every other joint (metres)
-    JointAngles,   ///< sin/cos of every AMC rotation dof, plus root height and heading-frame velocity
+    JointAngles,   ///< each joint's local rotation matrix, plus root attitude, height and heading-frame velocities
     Quaternions,   ///< Barbic et al.: each joint's local rotation as a quaternion (4 per joint)
     Windowed,      ///< JointAngles summarised by mean and spread over a ~1 s window (default)
 };

@@ -1,31 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "core/features/quaternion_features.h"
 
-#include <glm/gtc/quaternion.hpp>
+#include "core/skeleton/forward_kinematics.h"
 
+#include <glm/gtc/quaternion.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace motioncuts {
-
-namespace {
-
-glm::dvec3 unitAxis(Channel channel)
-{
-    switch (channel) {
-    case Channel::RX: return {1.0, 0.0, 0.0};
-    case Channel::RY: return {0.0, 1.0, 0.0};
-    default: return {0.0, 0.0, 1.0};
-    }
-}
-
-struct RotatedBone {
-    int bone = 0;
-    int firstChannel = 0;
-};
-
-} // namespace
 
 FeatureMatrix quaternionFeatures(const Clip& clip, double workingFps)
 {
@@ -39,19 +25,16 @@ FeatureMatrix quaternionFeatures(const Clip& clip, double workingFps)
         throw std::invalid_argument("quaternionFeatures: motion has " + std::to_string(motion.channelCount)
                                     + " channels per frame, the skeleton " + std::to_string(skeleton.channelCount()));
 
-    const std::vector<int> offsets = skeleton.channelOffsets();
-    std::vector<RotatedBone> rotated;
+    std::vector<int> rotated; // joints with rotation channels
     FeatureMatrix result;
     result.fps = workingFps;
-    for (size_t b = 0; b < skeleton.joints.size(); ++b) {
-        bool hasRotation = false;
-        for (Channel c : skeleton.joints[b].channels)
-            hasRotation = hasRotation || isRotation(c);
-        if (!hasRotation)
+    for (size_t j = 0; j < skeleton.joints.size(); ++j) {
+        const std::vector<Channel>& channels = skeleton.joints[j].channels;
+        if (std::none_of(channels.begin(), channels.end(), isRotation))
             continue; // e.g. CMU's hip joints: fixed bones carry no behaviour
-        rotated.push_back({int(b), offsets[b]});
+        rotated.push_back(int(j));
         for (const char* part : {".qw", ".qx", ".qy", ".qz"})
-            result.names.push_back(skeleton.joints[b].name + part);
+            result.names.push_back(skeleton.joints[j].name + part);
     }
 
     const int sourceFrames = motion.frameCount();
@@ -65,23 +48,18 @@ FeatureMatrix quaternionFeatures(const Clip& clip, double workingFps)
 
     const int frames = int(result.sourceRows.size());
     result.values.setZero(frames, 4 * Eigen::Index(rotated.size()));
-    const double toRadians = motion.anglesInDegrees ? M_PI / 180.0 : 1.0;
+    if (frames == 0)
+        return result;
+    const ForwardKinematics fk(skeleton);
+    std::vector<glm::dvec3> tips(skeleton.joints.size());
+    std::vector<glm::dmat3> world(skeleton.joints.size());
     for (int i = 0; i < frames; ++i) {
-        const std::span<const double> values = motion.frame(result.sourceRows[size_t(i)]);
+        fk.computeFrame(motion.frame(result.sourceRows[size_t(i)]), motion.anglesInDegrees, tips, world);
         for (size_t j = 0; j < rotated.size(); ++j) {
-            const Joint& bone = skeleton.joints[size_t(rotated[j].bone)];
-            glm::dquat q(1.0, 0.0, 0.0, 0.0);
-            const size_t count = bone.channels.size();
-            for (size_t k = 0; k < count; ++k) {
-                // In the order the rotations act (Joint::firstListedRotationFirst).
-                const size_t d = bone.firstListedRotationFirst ? k : count - 1 - k;
-                if (!isRotation(bone.channels[d]))
-                    continue;
-                const double angle = values[size_t(rotated[j].firstChannel) + d] * toRadians;
-                // Later rotations act after earlier ones: left-multiply.
-                q = glm::angleAxis(angle, unitAxis(bone.channels[d])) * q;
-            }
-            q = glm::normalize(q);
+            const size_t joint = size_t(rotated[j]);
+            const int parent = skeleton.joints[joint].parent;
+            const glm::dmat3 local = parent < 0 ? world[joint] : glm::transpose(world[size_t(parent)]) * world[joint];
+            const glm::dquat q = glm::normalize(glm::quat_cast(local));
             Eigen::Vector4d v(q.w, q.x, q.y, q.z);
             const Eigen::Index col = 4 * Eigen::Index(j);
             if (i == 0) {

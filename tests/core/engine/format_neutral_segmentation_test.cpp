@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The format-neutral clip model: segmentation reads only the neutral skeleton, and the model
-// change keeps the cuts and Ncut measured before it on the CMU trials and the demo.
+// The format-neutral clip model: segmentation reads only the neutral skeleton, so (1) the
+// cuts measured before the model change stay, on the CMU trials and the demo, and (2) a clip
+// and its BVH export segment alike (the features are rotations, not how a file writes them).
 #include "core/engine/segmentation_engine.h"
+#include "core/io/bvh_reader.h"
+#include "core/io/bvh_writer.h"
 #include "core/io/clip_loader.h"
 #include "tests/support/shared_data.h"
 
@@ -23,13 +26,17 @@ struct Pinned {
     double ncut;
 };
 
-/// Measured with the Acclaim-shaped model (commit 329cbb9), `motioncuts-cli segment` defaults:
-/// windowed features, exact Ncut, refined, 30 fps working rate.
+/// `motioncuts-cli segment` defaults (windowed features, exact Ncut, refined, 30 fps working
+/// rate). The neutral model reproduced the Acclaim-shaped model's (329cbb9) cuts and Ncut bit
+/// for bit (120c1d0: 86_01 Ncut 3.187872163508556 with these cuts but the last at 4113).
+/// Since then the features are the joints' rotations (matrices in the windowed set,
+/// quaternions in the refinement), not the file's Euler channels: 86_01's last cut moved one
+/// working frame, 86_09 at K 7 two cuts by 2 frames; the F1 of every trial is unchanged.
 const Pinned kPinned[] = {
-    {"cmu/86/86_01.amc", 0, 7, {565, 1145, 1957, 2505, 3293, 4113}, 3.187872163508556},
-    {"cmu/86/86_09.amc", 0, 7, {677, 1349, 2133, 2929, 3629, 4209}, 3.2887719651517577},
-    {"cmu/86/86_09.amc", 450, 5, {1049, 2133, 2933, 3669}, 2.9223015160861547},
-    {"demo", 0, 6, {773, 1553, 2297, 3061, 3553}, 2.5210804782220615},
+    {"cmu/86/86_01.amc", 0, 7, {565, 1145, 1957, 2505, 3293, 4109}, 3.149062929532335},
+    {"cmu/86/86_09.amc", 0, 7, {677, 1349, 2133, 2929, 3637, 4201}, 3.2846391090994995},
+    {"cmu/86/86_09.amc", 450, 5, {1049, 2133, 2933, 3669}, 2.9036699284862184},
+    {"demo", 0, 6, {773, 1553, 2297, 3061, 3553}, 2.4702745360995952},
 };
 
 std::shared_ptr<const Clip> open(const std::string& name)
@@ -50,7 +57,7 @@ SegmentationParams paramsFor(double sigma, int k)
 
 class PinnedCuts : public ::testing::TestWithParam<Pinned> {};
 
-TEST_P(PinnedCuts, TheModelChangeKeepsCutsAndNcut)
+TEST_P(PinnedCuts, CutsAndNcutAreThoseMeasured)
 {
     const Pinned& pinned = GetParam();
     if (pinned.clip != "demo")
@@ -59,10 +66,32 @@ TEST_P(PinnedCuts, TheModelChangeKeepsCutsAndNcut)
     const SegmentationResult result = engine.run(paramsFor(pinned.sigma, pinned.k));
     EXPECT_EQ(result.cuts, pinned.cuts);
     // Float GEMMs of other vector widths (the native build) round differently.
-    EXPECT_NEAR(result.ncutValue, pinned.ncut, 1e-6 * pinned.ncut);
+    EXPECT_NEAR(result.ncutValue, pinned.ncut, 1e-5 * pinned.ncut);
 }
 
 INSTANTIATE_TEST_SUITE_P(AcclaimClips, PinnedCuts, ::testing::ValuesIn(kPinned));
+
+TEST(FormatNeutralSegmentation, ABvhExportSegmentsLikeItsSource)
+{
+    const std::filesystem::path path = test::sharedFile("cmu/86/86_01.amc");
+    MOTIONCUTS_REQUIRE_SHARED(path);
+    const auto amc = std::make_shared<const Clip>(loadClip(path.string()));
+    const std::string text = BvhWriter::format(*amc, 0, amc->motion.frameCount() - 1);
+    const auto bvh = std::make_shared<const Clip>(BvhReader::parse(text, "86_01.bvh"));
+    ASSERT_EQ(bvh->motion.frameCount(), amc->motion.frameCount());
+    EXPECT_DOUBLE_EQ(bvh->skeleton.metresPerUnit, 1.0); // written in metres, guessed back
+
+    const SegmentationParams params = paramsFor(0, 7);
+    const SegmentationResult fromAmc = SegmentationEngine(amc).run(params);
+    const SegmentationResult fromBvh = SegmentationEngine(bvh).run(params);
+    ASSERT_EQ(fromBvh.cuts.size(), fromAmc.cuts.size());
+    // AMC frames count from the file's first frame, BVH frames from 1.
+    const int shift = amc->motion.firstFrame - bvh->motion.firstFrame;
+    const int workingFrame = int(std::lround(amc->motion.fps / params.workingFps));
+    for (size_t i = 0; i < fromAmc.cuts.size(); ++i)
+        EXPECT_LE(std::abs(fromBvh.cuts[i] + shift - fromAmc.cuts[i]), workingFrame) << "cut " << i;
+    EXPECT_NEAR(fromBvh.ncutValue, fromAmc.ncutValue, 1e-3);
+}
 
 } // namespace
 } // namespace motioncuts

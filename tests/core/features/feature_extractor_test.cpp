@@ -298,7 +298,7 @@ TEST(FeatureExtractorJointAngles, EachBlockHasUnitTotalVarianceAndNoConstantColu
         const double variance = (column - column.mean()).square().sum() / n;
         EXPECT_GT(variance, 0.0) << f.names[std::size_t(c)] << " is constant but was kept";
         const std::string& name = f.names[std::size_t(c)];
-        (name.rfind("sin ", 0) == 0 || name.rfind("cos ", 0) == 0 ? angles
+        (name.find(".L") != std::string::npos ? angles
          : name.rfind("root up", 0) == 0 || name.rfind("root fwd", 0) == 0 || name == "root height" ? attitude
                                                                                                    : velocity) += variance;
     }

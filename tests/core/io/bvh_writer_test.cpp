@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/bvh_writer.h"
 
+#include "core/io/amc_writer.h"
+#include "core/io/asf_writer.h"
+#include "core/io/bvh_reader.h"
 #include "core/io/clip_loader.h"
+#include "core/skeleton/resampled_motion.h"
 #include "core/skeleton/forward_kinematics.h"
 #include "tests/support/shared_data.h"
 
 #include <Eigen/Geometry>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -194,6 +199,110 @@ TEST_F(BvhWriterTest, RejectsBadRangesAndExistingFiles)
     BvhWriter::write(m_dir / "a.bvh", m_clip, 0, 0);
     EXPECT_THROW(BvhWriter::write(m_dir / "a.bvh", m_clip, 0, 0), std::runtime_error);
     BvhWriter::write(m_dir / "a.bvh", m_clip, 0, 1, {true});
+}
+
+/// A BVH clip written back keeps its own layout: what reads back is what was read.
+void expectSameClip(const Clip& a, const Clip& b, double unitScale)
+{
+    ASSERT_EQ(a.skeleton.joints.size(), b.skeleton.joints.size());
+    for (size_t j = 0; j < a.skeleton.joints.size(); ++j) {
+        const Joint& x = a.skeleton.joints[j];
+        const Joint& y = b.skeleton.joints[j];
+        SCOPED_TRACE(x.name);
+        EXPECT_EQ(y.name, x.name);
+        EXPECT_EQ(y.parent, x.parent);
+        EXPECT_EQ(y.channels, x.channels);
+        EXPECT_EQ(y.firstListedRotationFirst, x.firstListedRotationFirst);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_DOUBLE_EQ(y.offset[k], x.offset[k] * unitScale);
+        ASSERT_EQ(y.endSite.has_value(), x.endSite.has_value());
+        if (x.endSite) {
+            for (int k = 0; k < 3; ++k)
+                EXPECT_DOUBLE_EQ((*y.endSite)[k], (*x.endSite)[k] * unitScale);
+        }
+    }
+    EXPECT_EQ(b.skeleton.rootJoint, a.skeleton.rootJoint);
+    EXPECT_EQ(b.motion.fps, a.motion.fps);
+    ASSERT_EQ(b.motion.values.size(), a.motion.values.size());
+    const std::vector<int> offsets = a.skeleton.channelOffsets();
+    for (int row = 0; row < a.motion.frameCount(); ++row)
+        for (size_t j = 0; j < a.skeleton.joints.size(); ++j)
+            for (size_t c = 0; c < a.skeleton.joints[j].channels.size(); ++c) {
+                const size_t at = size_t(row) * size_t(a.motion.channelCount) + size_t(offsets[j]) + c;
+                const double scale = isTranslation(a.skeleton.joints[j].channels[c]) ? unitScale : 1.0;
+                ASSERT_DOUBLE_EQ(b.motion.values[at], a.motion.values[at] * scale) << "row " << row << " channel " << c;
+            }
+}
+
+TEST(BvhWriterOfBvhClips, KeepsHierarchyNamesChannelsOrdersAndValues)
+{
+    for (const char* name : {"mixamo_crlf.bvh", "rotation_orders.bvh", "root_without_positions.bvh", "figure_in.bvh"}) {
+        SCOPED_TRACE(name);
+        const Clip clip = loadClip((test::testDataDir() / "bvh" / name).string(), ClipLoadOptions{});
+        const Clip back = BvhReader::parse(BvhWriter::format(clip, 0, clip.motion.frameCount() - 1), name);
+        expectSameClip(clip, back, 1.0);
+        EXPECT_EQ(back.skeleton.metresPerUnit, clip.skeleton.metresPerUnit);
+        EXPECT_EQ(back.skeleton.up, clip.skeleton.up);
+    }
+}
+
+TEST(BvhWriterOfBvhClips, ConvertsUnitsAndKeepsThePose)
+{
+    const Clip clip = loadClip((test::testDataDir() / "bvh" / "figure_cm.bvh").string(), ClipLoadOptions{});
+    ASSERT_DOUBLE_EQ(clip.skeleton.metresPerUnit, 0.01);
+    const Clip metres =
+        BvhReader::parse(BvhWriter::format(clip, 0, clip.motion.frameCount() - 1, {false, BvhLengthUnit::Metres}), "m.bvh");
+    expectSameClip(clip, metres, 0.01);
+    EXPECT_DOUBLE_EQ(metres.skeleton.metresPerUnit, 1.0); // guessed back from the body's height
+    const JointTrajectories a = ForwardKinematics(clip.skeleton).computeAll(clip.motion);
+    const JointTrajectories b = ForwardKinematics(metres.skeleton).computeAll(metres.motion);
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    for (size_t i = 0; i < a.positions.size(); ++i)
+        EXPECT_LT(glm::length(a.positions[i] - b.positions[i]), 1e-12);
+}
+
+TEST(BvhWriterOfBvhClips, EveryBandaiTakeRoundTrips)
+{
+    const fs::path folder = test::sharedFile("bandai/dataset-2");
+    MOTIONCUTS_REQUIRE_SHARED(folder);
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        if (entry.path().extension() != ".bvh")
+            continue;
+        SCOPED_TRACE(entry.path().filename().string());
+        const Clip clip = loadClip(entry.path().string(), ClipLoadOptions{});
+        const Clip back = BvhReader::parse(BvhWriter::format(clip, 0, clip.motion.frameCount() - 1), "back.bvh");
+        expectSameClip(clip, back, 1.0);
+        ++files;
+    }
+    EXPECT_EQ(files, 90);
+}
+
+TEST(BvhWriterOfBvhClips, ResamplingKeepsEveryNthFrame)
+{
+    const Clip clip = loadClip((test::testDataDir() / "bvh" / "mixamo_crlf.bvh").string(), ClipLoadOptions{});
+    ASSERT_EQ(clip.motion.fps, 120.0);
+    ASSERT_GE(clip.motion.frameCount(), 3);
+    const Motion slower = resampledMotion(clip.motion, 0, clip.motion.frameCount() - 1, 60.0);
+    EXPECT_EQ(slower.fps, 60.0);
+    ASSERT_EQ(slower.frameCount(), (clip.motion.frameCount() + 1) / 2);
+    for (int row = 0; row < slower.frameCount(); ++row)
+        for (int c = 0; c < slower.channelCount; ++c)
+            EXPECT_EQ(slower.frame(row)[size_t(c)], clip.motion.frame(2 * row)[size_t(c)]);
+    EXPECT_THROW(resampledMotion(clip.motion, 0, 1, 240.0), std::invalid_argument); // no upsampling
+    EXPECT_THROW(resampledMotion(clip.motion, 1, 0, 60.0), std::invalid_argument);
+}
+
+TEST(BvhWriterOfBvhClips, AcclaimExportOfABvhClipIsRefusedWithTheReason)
+{
+    Clip clip = loadClip((test::testDataDir() / "bvh" / "figure_cm.bvh").string(), ClipLoadOptions{});
+    try {
+        AmcWriter::format(clip, 0, 0);
+        FAIL() << "an AMC of a BVH clip was written";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("came from a BVH file"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(AsfWriter::format(clip.skeleton), std::invalid_argument);
 }
 
 } // namespace
