@@ -253,13 +253,13 @@ def test_gil_is_released_while_segmenting(cmu_86_01):
     try:
         start_ticks = ticks
         started = time.perf_counter()
-        motioncuts.segment(clip, sigma_seconds=5.0, k=7)
+        motioncuts.segment(clip, sigma_seconds=5.0, k=7, working_fps=60.0)  # ~0.5 s of core work
         elapsed = time.perf_counter() - started
         during = ticks - start_ticks
     finally:
         done.set()
         thread.join()
-    assert elapsed > 0.2
+    assert elapsed > 0.1
     # With the GIL held, the ticker would only run at the interpreter's switch points (none in C++).
     assert during > 1000, f"only {during} ticks in {elapsed:.2f} s"
 
@@ -293,7 +293,7 @@ def test_graph_86_01_is_our_w(clip_86_01, cli_86_01):
     assert (W != W.T).nnz == 0  # symmetric
     assert W.data.min() >= 0.0 and W.data.max() <= 1.0  # nonnegative
     np.testing.assert_array_equal(W.diagonal(), 1.0)
-    band = math.ceil(150.0 * math.log(1e4))  # MotionSimilarityGraph::bandFor, tolerance 1e-4
+    band = min(n - 1, math.ceil(150.0 * math.log(1e4)))  # MotionSimilarityGraph::bandFor, tolerance 1e-4
     coo = W.tocoo()
     assert np.abs(coo.row - coo.col).max() <= band  # banded
     # Exactly the W the CLI exports for the same run.
@@ -354,3 +354,33 @@ def test_evaluate_86_01(clip_86_01, cmu_86_01):
     result = motioncuts.segment(clip_86_01, sigma_seconds=5.0, k=7)
     e = motioncuts.evaluate(result.cuts, table, trial="86_01")
     assert e.truth == 6 and e.reported == 6 and e.f1 > 80.0
+
+
+def test_ctrl_c_interrupts_a_run(cmu_86_01):
+    import _thread
+    clip = motioncuts.load(cmu_86_01)  # fresh: the run takes ~0.5 s at 60 fps
+    timer = threading.Timer(0.05, _thread.interrupt_main)
+    timer.start()
+    returned = False
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            motioncuts.segment(clip, sigma_seconds=5.0, k=7, working_fps=60.0)
+            returned = True
+            time.sleep(5)
+    finally:
+        timer.cancel()
+    assert not returned, "the interrupt must land inside segment(), not after it"
+    assert len(motioncuts.segment(clip, k=7).cuts) == 6  # usable afterwards
+
+
+def test_undecodable_file_names_round_trip(source_dir, tmp_path):
+    import os
+    name = os.fsdecode(b"broken-\xff.bvh")  # not UTF-8: a surrogate escape in Python
+    path = tmp_path / name
+    path.write_bytes((source_dir / "tests" / "data" / "broken" / "bvh_nan.bvh").read_bytes())
+    with pytest.raises(motioncuts.ParseError) as error:
+        motioncuts.load(path)
+    assert error.value.path == str(path)  # os.fsencode(path) is the file's name
+    assert "broken-\\xff.bvh" in str(error.value)  # the text shows the byte
+    with pytest.raises(FileNotFoundError):
+        motioncuts.load(tmp_path / os.fsdecode(b"missing-\xff.bvh"))
