@@ -11,6 +11,7 @@ option(MOTIONCUTS_BUILD_UI "Build the Qt editor and its tests" ON)
 option(MOTIONCUTS_BUILD_TESTS "Build the test suite" ON)
 option(MOTIONCUTS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MOTIONCUTS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(MOTIONCUTS_BUILD_PYTHON "Build the Python module (pybind11; Debian pybind11-dev python3-dev) and its pytest tests" OFF)
 option(MOTIONCUTS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(MOTIONCUTS_NATIVE_ARCH "Optimise for the building machine's CPU (-march=native); off for binaries that run elsewhere" OFF)
 set(MOTIONCUTS_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data"
@@ -51,4 +52,9 @@ endif()
 if(MOTIONCUTS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After enable_testing(): it registers the pytest suite (tests/python) with CTest.
+if(MOTIONCUTS_BUILD_PYTHON)
+  add_subdirectory(app/python)
 endif()
