@@ -15,7 +15,7 @@ import motioncuts
 
 # What `motioncuts-cli segment 86_01.amc --out x.json` gives today (sigma 5 s, K 7). The tests
 # compare with the CLI run in the same test; this list only makes a failure message readable.
-KNOWN_86_01_CUTS = [565, 1145, 1957, 2505, 3293, 4113]
+KNOWN_86_01_CUTS = [565, 1145, 1957, 2505, 3293, 4109]
 
 
 # ---------------------------------------------------------------------------------------
