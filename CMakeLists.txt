@@ -1,15 +1,23 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
-project(MotionCuts VERSION 0.1.0 LANGUAGES CXX)
+# HOMEPAGE_URL (the .deb's Homepage, the AppStream url; the AppStream id
+# io.github.motioncuts.MotionCuts follows it) is a placeholder until the project has a public home.
+project(MotionCuts VERSION 0.1.0 LANGUAGES CXX
+    DESCRIPTION "Motion-capture segmentation into behaviours with normalized cuts"
+    HOMEPAGE_URL "https://github.com/motioncuts/motioncuts")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(MOTIONCUTS_BUILD_UI "Build the Qt editor and its tests" ON)
-option(MOTIONCUTS_BUILD_TESTS "Build the test suite" ON)
-option(MOTIONCUTS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# As a subdirectory of another project (add_subdirectory, FetchContent) only the core and
+# the CLI build by default; the editor, tests, benchmarks and install rules are opt-in there.
+option(MOTIONCUTS_BUILD_UI "Build the Qt editor and its tests" ${PROJECT_IS_TOP_LEVEL})
+option(MOTIONCUTS_BUILD_CLI "Build motioncuts-cli (needs CLI11 and nlohmann-json)" ON)
+option(MOTIONCUTS_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(MOTIONCUTS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(MOTIONCUTS_INSTALL "Generate install rules (cmake --install, cpack)" ${PROJECT_IS_TOP_LEVEL})
 option(MOTIONCUTS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(MOTIONCUTS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(MOTIONCUTS_NATIVE_ARCH "Optimise for the building machine's CPU (-march=native); off for binaries that run elsewhere" OFF)
@@ -40,8 +48,14 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 add_library(motioncuts::warnings ALIAS motioncuts_warnings)
 
+include(GNUInstallDirs)
+# Headers under include/motioncuts, keeping their core/... paths (no bare include/core).
+set(MOTIONCUTS_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/motioncuts)
+
 add_subdirectory(core)
-add_subdirectory(app/motioncuts-cli)
+if(MOTIONCUTS_BUILD_CLI)
+  add_subdirectory(app/motioncuts-cli)
+endif()
 if(MOTIONCUTS_BUILD_UI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
   add_subdirectory(ui)
