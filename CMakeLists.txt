@@ -61,6 +61,9 @@ if(MOTIONCUTS_BUILD_UI)
   add_subdirectory(ui)
   add_subdirectory(app/motioncuts)
 endif()
+if(MOTIONCUTS_INSTALL)
+  add_subdirectory(resources) # data, desktop integration, man pages; then CPack
+endif()
 
 if(MOTIONCUTS_BUILD_TESTS)
   enable_testing()

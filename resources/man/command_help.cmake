@@ -1,0 +1,35 @@
+# SPDX-License-Identifier: MIT
+# cmake -DPROGRAM=motioncuts-cli -DBASE=base.h2m -DOUTPUT=out.h2m -P command_help.cmake
+# Writes a help2man include file: BASE, then a COMMANDS section with every subcommand's
+# own --help (the subcommands are read off the SUBCOMMANDS list of PROGRAM --help).
+execute_process(COMMAND ${PROGRAM} --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${PROGRAM} --help failed (${rc})")
+endif()
+string(REGEX MATCH "(SUBCOMMANDS|Subcommands):\n(.*)" list "${help}")
+set(CMAKE_MATCH_1 "${CMAKE_MATCH_2}")
+string(REPLACE "\n" ";" lines "${CMAKE_MATCH_1}")
+set(commands "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^  +([a-z][a-z0-9-]*)")
+    list(APPEND commands ${CMAKE_MATCH_1})
+  elseif(NOT line MATCHES "^ " AND commands)
+    break() # the end of the list
+  endif()
+endforeach()
+if(NOT commands)
+  message(FATAL_ERROR "no Subcommands list in ${PROGRAM} --help")
+endif()
+file(READ ${BASE} text)
+string(APPEND text "\n[commands]\n")
+foreach(command IN LISTS commands)
+  execute_process(COMMAND ${PROGRAM} ${command} --help OUTPUT_VARIABLE usage RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${PROGRAM} ${command} --help failed (${rc})")
+  endif()
+  # roff: a backslash is \e; a line starting with . or ' would be a request.
+  string(REPLACE "\\" "\\e" usage "${usage}")
+  string(REGEX REPLACE "(^|\n)([.'])" "\\1\\\\&\\2" usage "${usage}")
+  string(APPEND text ".SS ${command}\n.nf\n${usage}.fi\n")
+endforeach()
+file(WRITE ${OUTPUT} "${text}")
