@@ -69,3 +69,7 @@ if(MOTIONCUTS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(MOTIONCUTS_INSTALL)
+  include(cmake/Packaging.cmake)
+endif()
