@@ -593,9 +593,10 @@ bool MainWindow::startOpen(const QString& amcPath, const QString& asfPath, std::
     if (!maybeSave())
         return false;
     QString asf = asfPath;
-    if (asf.isEmpty())
+    const bool bvh = isBvhPath(amcPath.toStdString()); // one file: hierarchy and motion
+    if (asf.isEmpty() && !bvh)
         asf = QString::fromStdString(findAsfFor(amcPath.toStdString()));
-    if (asf.isEmpty()) {
+    if (asf.isEmpty() && !bvh) {
         asf = m_dialogs->openFileName(this, tr("Skeleton for %1").arg(QFileInfo(amcPath).fileName()), QFileInfo(amcPath).absolutePath(),
                                       tr("Acclaim skeleton (*.asf *.ASF)"));
         if (asf.isEmpty()) {

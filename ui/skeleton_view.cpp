@@ -33,11 +33,12 @@ std::string lower(std::string s)
 }
 
 /// Left-side joints: CMU names them "l..." with a mirror "r..." ("lowerback" has none); BVH
-/// exporters say "Left" ("LeftArm", "mixamorig:LeftHand", "L_Hip" with an "R_Hip").
+/// exporters say "Left" ("LeftArm", "mixamorig:LeftHand") or end in "_L" ("Hand_L", Bandai).
 bool isLeftSide(const Skeleton& skeleton, const std::string& name)
 {
     const std::string folded = lower(name);
     if (folded.find("left") != std::string::npos) return true;
+    if (folded.size() > 2 && folded.compare(folded.size() - 2, 2, "_l") == 0) return true;
     const std::size_t colon = folded.rfind(':');
     const std::string base = colon == std::string::npos ? folded : folded.substr(colon + 1);
     if (base.size() > 1 && base[0] == 'l') {

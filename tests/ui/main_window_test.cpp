@@ -500,6 +500,48 @@ TEST_F(MainWindowTest, DroppingAnAmcAndItsGroundTruthOpensBoth)
     EXPECT_TRUE(dialogs.errors.isEmpty()) << dialogs.errors.join(QLatin1Char('\n')).toStdString();
 }
 
+TEST_F(MainWindowTest, DroppingABvhOpensItWithoutAskingForASkeletonAndAProjectKeepsIt)
+{
+    const std::filesystem::path bvh = motioncuts::test::sharedFile("bandai/dataset-2/dataset-2_walk_normal_001.bvh");
+    MOTIONCUTS_REQUIRE_SHARED(bvh);
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(bvh.string()))});
+    const QPointF centre = QPointF(window->rect().center());
+    QDragEnterEvent enter(centre.toPoint(), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window.get(), &enter);
+    EXPECT_TRUE(enter.isAccepted());
+
+    QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+    QDropEvent drop(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window.get(), &drop);
+    ASSERT_TRUE(applied.wait(60000));
+    ASSERT_TRUE(window->clip());
+    EXPECT_EQ(window->clip()->format, ClipFormat::Bvh);
+    EXPECT_EQ(window->clip()->motion.frameCount(), 273);
+    EXPECT_EQ(window->clip()->skeleton.joints[std::size_t(window->clip()->skeleton.rootJoint)].name, "Hips");
+    EXPECT_TRUE(dialogs.questions.isEmpty()) << dialogs.questions.join(QLatin1Char('\n')).toStdString(); // no "Skeleton for ..."
+    EXPECT_TRUE(dialogs.errors.isEmpty()) << dialogs.errors.join(QLatin1Char('\n')).toStdString();
+    const std::vector<int> cuts = window->document()->cuts();
+    EXPECT_EQ(cuts, directCuts(window->params()));
+
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("walk.mcproj"));
+    ASSERT_TRUE(window->saveProject(project));
+    RecordingDialogs otherDialogs;
+    MainWindow::Options options;
+    options.restoreSettings = false;
+    options.dialogs = &otherDialogs;
+    MainWindow restored(options);
+    restored.show();
+    QSignalSpy restoredApplied(&restored, &MainWindow::segmentationApplied);
+    ASSERT_TRUE(restored.openProject(project));
+    ASSERT_TRUE(restoredApplied.wait(60000));
+    ASSERT_TRUE(restored.clip());
+    EXPECT_EQ(restored.clip()->format, ClipFormat::Bvh);
+    EXPECT_EQ(restored.document()->cuts(), cuts);
+    EXPECT_TRUE(otherDialogs.questions.isEmpty() && otherDialogs.errors.isEmpty());
+}
+
 TEST_F(MainWindowTest, TheRecentFilesMenuListsTheOpenedClipAndReopensIt)
 {
     const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
