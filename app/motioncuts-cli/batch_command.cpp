@@ -81,7 +81,7 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
     for (const auto& entry : fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied)) {
         std::string ext = entry.path().extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        if (entry.is_regular_file() && ext == ".amc")
+        if (entry.is_regular_file() && (ext == ".amc" || ext == ".bvh"))
             clips.push_back(entry.path());
     }
     std::sort(clips.begin(), clips.end());
@@ -167,7 +167,7 @@ CommandAction addBatchCommand(CLI::App& app)
 {
     auto options = std::make_shared<BatchOptions>();
     CLI::App* command = app.add_subcommand(
-        "batch", "Segment every .amc under a folder on all cores: one JSON cut list per clip and a summary CSV; "
+        "batch", "Segment every .amc and .bvh under a folder on all cores: one JSON cut list per clip and a summary CSV; "
                  "clips with a result are skipped, so an interrupted run resumes");
     command->add_option("folder", options->inputFolder, "Input folder, searched recursively")->required();
     command->add_option("-o,--out", options->outFolder, "Output folder: the cut lists mirror the input tree")->required();

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -577,6 +578,47 @@ void copyDemos(const fs::path& root, int count)
         fs::copy_file(test::demoDataDir() / "demo.amc", folder / "demo.amc");
         fs::copy_file(test::demoDataDir() / "demo.asf", folder / "demo.asf");
     }
+}
+
+TEST_F(CliTest, BvhClipsGoEverywhereAClipGoes)
+{
+    const fs::path bandai = test::sharedFile("bandai/dataset-2");
+    MOTIONCUTS_REQUIRE_SHARED(bandai);
+    // info: the frame count, the guessed unit and up axis, the moving root.
+    const fs::path walk = bandai / "dataset-2_walk_normal_001.bvh";
+    const CliRun info = run("info " + quoted(walk) + " --json");
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    const Json report = Json::parse(info.out);
+    EXPECT_EQ(report["format"], "bvh");
+    EXPECT_EQ(report["frames"], 273);
+    EXPECT_EQ(report["fps"], 30.0);
+    EXPECT_EQ(report["metres_per_unit"], 0.01);
+    EXPECT_EQ(report["up_axis"], "y");
+    EXPECT_EQ(report["root_joint"], "Hips");
+    const CliRun overridden = run("info " + quoted(walk) + " --json --units in --up z");
+    ASSERT_EQ(overridden.exitCode, 0) << overridden.err;
+    EXPECT_EQ(Json::parse(overridden.out)["metres_per_unit"], 0.0254);
+    EXPECT_EQ(Json::parse(overridden.out)["up_axis"], "z");
+
+    // batch picks up .bvh and, with automatic sigma and K, segments every take (the shortest 1.2 s).
+    const CliRun batch = run("batch " + quoted(bandai) + " -o " + quoted(m_dir / "batch"));
+    ASSERT_EQ(batch.exitCode, 0) << batch.err;
+    const std::string summary = readBytes(m_dir / "batch" / "summary.csv");
+    EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 91) << summary; // header + 90 takes
+    EXPECT_EQ(summary.find(",failed,"), std::string::npos) << summary;
+
+    // export: a BVH segment keeps its own layout by default; ASF/AMC is refused with the reason.
+    const CliRun bvh = run("export " + quoted(walk) + " --range 10:100 -o " + quoted(m_dir / "out"));
+    ASSERT_EQ(bvh.exitCode, 0) << bvh.err;
+    const Clip source = loadClip(walk.string(), ClipLoadOptions{});
+    const Clip part = loadClip((m_dir / "out" / "dataset-2_walk_normal_001_10-100.bvh").string(), ClipLoadOptions{});
+    ASSERT_EQ(part.motion.frameCount(), 91);
+    for (int c = 0; c < part.motion.channelCount; ++c)
+        EXPECT_EQ(part.motion.frame(0)[size_t(c)], source.motion.frame(9)[size_t(c)]);
+    const CliRun amc = run("export " + quoted(walk) + " --range 10:100 --format amc -o " + quoted(m_dir / "amc"));
+    EXPECT_EQ(amc.exitCode, 1);
+    EXPECT_NE(amc.err.find("export it with --format bvh"), std::string::npos) << amc.err;
+    EXPECT_FALSE(fs::exists(m_dir / "amc" / "dataset-2_walk_normal_001_10-100.amc"));
 }
 
 TEST_F(CliTest, BatchChoosesSigmaAndKPerClipUnlessGiven)
