@@ -5,6 +5,8 @@ motioncuts_core_library(io
     parse_error.cpp
     text_file.cpp
     text_scanner.cpp
+    csv_reader.cpp
+    csv_writer.cpp
     asf_reader.cpp
     amc_reader.cpp
     bvh_reader.cpp
@@ -17,3 +19,7 @@ motioncuts_core_library(io
     cuts_writer.cpp
     demo_clip.cpp
   DEPENDS motioncuts::core_skeleton)
+# JSON is read (ground truth) and written (cut lists) with nlohmann-json; it stays out of the
+# public headers, so users of the core do not need it.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(motioncuts_core_io PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

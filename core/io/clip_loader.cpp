@@ -3,7 +3,9 @@
 
 #include "core/io/asf_reader.h"
 #include "core/io/bvh_reader.h"
+#include "core/io/amc_reader.h"
 #include "core/io/parse_error.h"
+#include "core/io/text_file.h"
 #include "core/io/text_scanner.h"
 
 #include <filesystem>
@@ -49,28 +51,65 @@ bool isBvhPath(const std::string& path)
     return equalsIgnoringCase(std::filesystem::path(path).extension().string(), ".bvh");
 }
 
-Clip loadClip(const std::string& path, const ClipLoadOptions& options)
+namespace {
+BvhReadOptions bvhOptions(const ClipLoadOptions& options)
+{
+    BvhReadOptions bvh;
+    bvh.metresPerUnit = options.metresPerUnit;
+    bvh.up = options.up;
+    return bvh;
+}
+
+void checkOptions(const ClipLoadOptions& options)
 {
     if (options.metresPerUnit && !(*options.metresPerUnit > 0.0))
         throw std::invalid_argument("the length unit must be positive");
-    if (isBvhPath(path)) {
-        BvhReadOptions bvh;
-        bvh.metresPerUnit = options.metresPerUnit;
-        bvh.up = options.up;
-        return BvhReader::readFile(path, bvh);
-    }
-    AmcReadOptions amc;
-    amc.fps = options.amcFps;
-    Clip clip = loadClip(path, options.skeletonPath, amc);
+}
+
+Clip withOverrides(Clip clip, const ClipLoadOptions& options)
+{
     if (options.metresPerUnit)
         clip.skeleton.metresPerUnit = *options.metresPerUnit;
     if (options.up)
         clip.skeleton.up = *options.up;
     return clip;
 }
+} // namespace
+
+Clip loadClip(const std::string& path, const ClipLoadOptions& options)
+{
+    checkOptions(options);
+    const ClipFormat format = options.format.value_or(isBvhPath(path) ? ClipFormat::Bvh : ClipFormat::Acclaim);
+    if (format == ClipFormat::Bvh)
+        return BvhReader::readFile(path, bvhOptions(options));
+    AmcReadOptions amc;
+    amc.fps = options.amcFps;
+    return withOverrides(loadClip(path, options.skeletonPath, amc), options);
+}
+
+Clip parseClip(std::string_view text, const std::string& nameForErrors, ClipFormat format, const ClipLoadOptions& options)
+{
+    checkOptions(options);
+    if (format == ClipFormat::Bvh) {
+        return BvhReader::parse(text, nameForErrors, bvhOptions(options));
+    }
+    if (options.skeletonPath.empty())
+        throw ParseError(nameForErrors, 0, 0, "an AMC clip needs its skeleton; pass --asf");
+    AmcReadOptions amc;
+    amc.fps = options.amcFps;
+    Clip clip;
+    clip.motionPath = nameForErrors;
+    clip.skeletonPath = options.skeletonPath;
+    clip.skeleton = AsfReader::readFile(clip.skeletonPath);
+    clip.motion = AmcReader::parse(text, clip.skeleton, nameForErrors, amc);
+    return withOverrides(std::move(clip), options);
+}
 
 Clip loadClip(const std::string& amcPath, const std::string& asfPath, const AmcReadOptions& options)
 {
+    // A directory or FIFO is refused as such, before looking for an ASF beside it.
+    if (std::filesystem::exists(amcPath))
+        TextFile::requireRegularFile(amcPath);
     Clip clip;
     clip.motionPath = amcPath;
     clip.skeletonPath = asfPath.empty() ? findAsfFor(amcPath) : asfPath;

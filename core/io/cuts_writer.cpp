@@ -2,6 +2,9 @@
 #include "core/io/cuts_writer.h"
 
 #include "core/io/atomic_file_writer.h"
+#include "core/io/csv_writer.h"
+
+#include <nlohmann/json.hpp>
 
 #include <charconv>
 #include <cmath>
@@ -10,19 +13,6 @@
 namespace motioncuts {
 
 namespace {
-
-std::string csvField(const std::string& text)
-{
-    if (text.find_first_of(",\"\r\n") == std::string::npos)
-        return text;
-    std::string quotedText = "\"";
-    for (char c : text) {
-        if (c == '"')
-            quotedText += '"';
-        quotedText += c;
-    }
-    return quotedText + '"';
-}
 
 std::string shortest(double value)
 {
@@ -39,51 +29,50 @@ void checkSegments(const std::vector<CutSegment>& segments)
                                         + " before firstFrame " + std::to_string(s.firstFrame));
 }
 
+// Compact JSON text; bytes that are not UTF-8 become U+FFFD, so the output is always valid.
+template <typename Json>
+std::string dumpJson(const Json& value)
+{
+    return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 } // namespace
 
 std::string jsonQuoted(const std::string& text)
 {
-    std::string out = "\"";
-    for (unsigned char c : text) {
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
-        default:
-            if (c < 0x20) {
-                static const char* hex = "0123456789abcdef";
-                out += "\\u00";
-                out += hex[c >> 4];
-                out += hex[c & 15];
-            } else {
-                out += char(c);
-            }
-        }
-    }
-    return out + '"';
+    return dumpJson(nlohmann::json(text));
 }
 
 void writeCutsCsv(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
                   const WriteOptions& options)
 {
     checkSegments(segments);
-    std::string text = "start_frame,end_frame,label\n";
-    for (const CutSegment& s : segments)
-        text += std::to_string(s.firstFrame) + ',' + std::to_string(s.lastFrame) + ',' + csvField(s.label) + '\n';
-    AtomicFileWriter::writeFile(path, text, options.overwrite);
+    CsvWriter csv;
+    csv.add("start_frame").add("end_frame").add("label").endRow();
+    for (const CutSegment& s : segments) {
+        csv.add(s.firstFrame).add(s.lastFrame).add(s.label);
+        csv.endRow();
+    }
+    AtomicFileWriter::writeFile(path, csv.text(), options.overwrite);
 }
 
 void writeCutsJson(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
                    const JsonMetadata& metadata, const WriteOptions& options)
 {
     checkSegments(segments);
+    // The layout (one metadata entry per line, one segment per line) is kept by hand so the
+    // files stay easy to read and diff; every key and value is written by nlohmann-json.
     std::string text = "{\n";
     for (const auto& [key, value] : metadata) {
         if (value.empty())
             throw std::invalid_argument("writeCutsJson: empty JSON value for key '" + key + "'");
-        text += "  " + jsonQuoted(key) + ": " + value + ",\n";
+        nlohmann::ordered_json parsed;
+        try {
+            parsed = nlohmann::ordered_json::parse(value);
+        } catch (const nlohmann::json::parse_error& e) {
+            throw std::invalid_argument("writeCutsJson: the value for key '" + key + "' is not JSON: " + e.what());
+        }
+        text += "  " + jsonQuoted(key) + ": " + dumpJson(parsed) + ",\n";
     }
     text += "  \"segments\": [";
     for (size_t i = 0; i < segments.size(); ++i) {

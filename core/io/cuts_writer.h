@@ -15,7 +15,9 @@ namespace motioncuts {
 /// Segments are in source frame numbers, 1-based and inclusive (CutSegment).
 
 /// CSV with the header `start_frame,end_frame,label` and one row per segment: the plain
-/// ground-truth format. Labels holding a comma, quote or line break are quoted (RFC 4180).
+/// ground-truth format, RFC 4180 via CsvWriter (labels holding a comma, quote, line break or
+/// leading/trailing blank are quoted). Labels' bytes are kept as they are, UTF-8 or not;
+/// GroundTruthReader reads the file back to the same segments.
 void writeCutsCsv(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
                   const WriteOptions& options = {});
 
@@ -24,7 +26,9 @@ void writeCutsCsv(const std::filesystem::path& path, const std::vector<CutSegmen
 using JsonMetadata = std::vector<std::pair<std::string, std::string>>;
 
 /// A JSON object holding the metadata entries in order, then
-/// `"segments": [{"start_frame": .., "end_frame": .., "label": ".."}, ...]`.
+/// `"segments": [{"start_frame": .., "end_frame": .., "label": ".."}, ...]`. Always valid
+/// JSON: bytes of labels or keys that are not UTF-8 become U+FFFD. Throws
+/// std::invalid_argument when a metadata value is not JSON text.
 void writeCutsJson(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
                    const JsonMetadata& metadata, const WriteOptions& options = {});
 
@@ -33,7 +37,8 @@ void writeCutsJson(const std::filesystem::path& path, const std::vector<CutSegme
 void writeAudacityLabels(const std::filesystem::path& path, const std::vector<CutSegment>& segments, double fps,
                          const WriteOptions& options = {}, int originFrame = 1);
 
-/// JSON string literal (with quotes) for `text`; exposed for callers building metadata.
+/// JSON string literal (with quotes) for `text`, with bytes that are not UTF-8 replaced by
+/// U+FFFD; exposed for callers building metadata.
 std::string jsonQuoted(const std::string& text);
 
 } // namespace motioncuts

@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/ground_truth_reader.h"
 
+#include "core/io/csv_reader.h"
 #include "core/io/parse_error.h"
 #include "core/io/text_file.h"
 #include "core/io/text_scanner.h"
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 namespace motioncuts {
 
@@ -22,35 +26,6 @@ std::string_view trim(std::string_view s)
     while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
         s.remove_suffix(1);
     return s;
-}
-
-// Comma-separated fields of the scanner's current line (views into it, trimmed, quotes removed).
-struct CsvFields {
-    static constexpr size_t kMax = 8;
-    std::array<std::string_view, kMax> field{};
-    size_t count = 0;
-    bool tooMany = false;
-};
-
-CsvFields splitCsv(std::string_view line)
-{
-    CsvFields out;
-    size_t start = 0;
-    for (;;) {
-        const size_t comma = line.find(',', start);
-        std::string_view f = trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-        if (f.size() >= 2 && f.front() == '"' && f.back() == '"')
-            f = f.substr(1, f.size() - 2);
-        if (out.count == CsvFields::kMax) {
-            out.tooMany = true;
-            break;
-        }
-        out.field[out.count++] = f;
-        if (comma == std::string_view::npos)
-            break;
-        start = comma + 1;
-    }
-    return out;
 }
 
 bool isBlankOrComment(std::string_view line)
@@ -79,17 +54,47 @@ int frameField(const TextScanner& scanner, std::string_view token, std::string_v
     return value;
 }
 
+int csvInt(const CsvReader& csv, size_t i, std::string_view what)
+{
+    std::string_view digits = csv[i];
+    if (!digits.empty() && digits.front() == '+')
+        digits.remove_prefix(1);
+    int value = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (digits.empty() || end != digits.data() + digits.size() || ec == std::errc::invalid_argument)
+        csv.failAt(i, "expected an integer for " + std::string(what) + ", found " + TextScanner::quote(csv[i]));
+    if (ec == std::errc::result_out_of_range)
+        csv.failAt(i, std::string(what) + " " + TextScanner::quote(csv[i]) + " is out of range");
+    return value;
+}
+
+int csvFrame(const CsvReader& csv, size_t i, std::string_view what)
+{
+    if (csv[i].empty())
+        csv.failAt(i, "missing " + std::string(what) + "; expected a frame number");
+    const int value = csvInt(csv, i, what);
+    if (value < 1 || value > kMaxFrame)
+        csv.failAt(i, std::string(what) + " " + TextScanner::quote(csv[i]) + " is out of range; expected a frame number >= 1");
+    return value;
+}
+
+// The header row of a CSV format: exactly `names`, in order, any case.
+template <size_t N>
+void checkHeader(const CsvReader& csv, const std::array<std::string_view, N>& names, std::string_view spelled)
+{
+    if (csv.size() != N)
+        csv.fail("expected the header " + std::string(spelled));
+    for (size_t i = 0; i < N; ++i)
+        if (!equalsIgnoringCase(csv[i], names[i]))
+            csv.failAt(i, "header column " + std::to_string(i + 1) + " is " + TextScanner::quote(csv[i]) + "; expected "
+                              + std::string(names[i]));
+}
+
 struct Row {
     std::string label;
     int a = 0, b = 0, c = 0;
     int line = 0;
 };
-
-void checkLabel(const TextScanner& scanner, std::string_view label, std::string_view where)
-{
-    if (label.empty())
-        scanner.fail("missing label; expected " + std::string(where), label);
-}
 
 GroundTruth finishTrial(const std::string& path, std::string trial, const std::vector<Row>& rows, int headerLine)
 {
@@ -164,57 +169,48 @@ std::vector<GroundTruth> parseAcaText(TextScanner& scanner)
     return trials;
 }
 
-std::vector<GroundTruth> parseTableCsv(TextScanner& scanner)
+std::vector<GroundTruth> parseTableCsv(CsvReader& csv)
 {
     static constexpr std::array<std::string_view, 6> kHeader = {"trial", "row", "label", "frame_a", "frame_b", "frame_c"};
-    const CsvFields header = splitCsv(scanner.line());
-    if (header.count != kHeader.size() || header.tooMany)
-        scanner.fail("expected the header trial,row,label,frame_a,frame_b,frame_c");
-    for (size_t i = 0; i < kHeader.size(); ++i)
-        if (!equalsIgnoringCase(header.field[i], kHeader[i]))
-            scanner.fail("header column " + std::to_string(i + 1) + " is " + TextScanner::quote(header.field[i])
-                             + "; expected " + std::string(kHeader[i]),
-                         header.field[i]);
+    csv.next();
+    checkHeader(csv, kHeader, "trial,row,label,frame_a,frame_b,frame_c");
 
     std::vector<GroundTruth> trials;
     std::string trial;
     int headerLine = 0;
     std::vector<Row> rows;
-    while (nextContent(scanner)) {
-        const CsvFields f = splitCsv(scanner.line());
-        if (f.count != kHeader.size() || f.tooMany)
-            scanner.fail("row has " + std::string(f.tooMany ? "too many" : std::to_string(f.count)) + " fields; expected 6 ("
-                         "trial,row,label,frame_a,frame_b,frame_c)");
-        if (f.field[0].empty())
-            scanner.fail("missing trial name", f.field[0]);
-        if (f.field[0] != trial) {
+    while (csv.next()) {
+        if (csv.size() != kHeader.size())
+            csv.fail("row has " + std::to_string(csv.size()) + " fields; expected 6 (trial,row,label,frame_a,frame_b,frame_c)");
+        if (csv[0].empty())
+            csv.failAt(0, "missing trial name");
+        if (csv[0] != trial) {
             for (const GroundTruth& done : trials)
-                if (done.trial == f.field[0])
-                    scanner.fail("trial " + TextScanner::quote(f.field[0]) + " appears again after other trials; expected its rows together",
-                                 f.field[0]);
+                if (done.trial == csv[0])
+                    csv.failAt(0, "trial " + TextScanner::quote(csv[0]) + " appears again after other trials; expected its rows together");
             if (!trial.empty())
-                trials.push_back(finishTrial(scanner.path(), trial, rows, headerLine));
-            trial = std::string(f.field[0]);
-            headerLine = scanner.lineNumber();
+                trials.push_back(finishTrial(csv.path(), trial, rows, headerLine));
+            trial = std::string(csv[0]);
+            headerLine = csv.line();
             rows.clear();
         }
-        const int rowNumber = scanner.toInt(f.field[1], "row");
+        const int rowNumber = csvInt(csv, 1, "row");
         if (rowNumber != int(rows.size()) + 1)
-            scanner.fail("row number " + TextScanner::quote(f.field[1]) + " in trial " + trial + "; expected "
-                             + std::to_string(rows.size() + 1),
-                         f.field[1]);
-        checkLabel(scanner, f.field[2], "a behaviour name in column 3");
+            csv.failAt(1, "row number " + TextScanner::quote(csv[1]) + " in trial " + trial + "; expected "
+                              + std::to_string(rows.size() + 1));
+        if (csv[2].empty())
+            csv.failAt(2, "missing label; expected a behaviour name in column 3");
         Row row;
-        row.label = std::string(f.field[2]);
-        row.a = frameField(scanner, f.field[3], "frame_a");
-        row.b = frameField(scanner, f.field[4], "frame_b");
-        row.c = frameField(scanner, f.field[5], "frame_c");
-        row.line = scanner.lineNumber();
+        row.label = std::string(csv[2]);
+        row.a = csvFrame(csv, 3, "frame_a");
+        row.b = csvFrame(csv, 4, "frame_b");
+        row.c = csvFrame(csv, 5, "frame_c");
+        row.line = csv.line();
         rows.push_back(std::move(row));
     }
     if (trial.empty())
-        throw ParseError(scanner.path(), scanner.lineNumber(), 0, "no rows after the header");
-    trials.push_back(finishTrial(scanner.path(), trial, rows, headerLine));
+        throw ParseError(csv.path(), csv.line(), 0, "no rows after the header");
+    trials.push_back(finishTrial(csv.path(), trial, rows, headerLine));
     return trials;
 }
 
@@ -224,19 +220,33 @@ void requireText(std::string_view text, const std::string& path)
         throw ParseError(path, 0, 0, "empty file; expected ground truth");
 }
 
-enum class Format { AcaText, TableCsv, CutsCsv };
+enum class Format { AcaText, TableCsv, CutsCsv, CutsJson };
 
-Format sniff(TextScanner& scanner)
+// The format, from the first line that holds something (after a BOM, blanks and comments):
+// '{' starts a JSON cut list; a CSV header's first column names a CSV form; anything else is
+// the ACA text table.
+Format sniff(std::string_view text, const std::string& path)
 {
-    if (!nextContent(scanner))
-        throw ParseError(scanner.path(), 0, 0, "empty file; expected ground truth");
-    const CsvFields f = splitCsv(scanner.line());
-    if (equalsIgnoringCase(f.field[0], "trial"))
-        return Format::TableCsv;
-    if (equalsIgnoringCase(f.field[0], "start_frame"))
-        return Format::CutsCsv;
-    scanner.pushBack();
-    return Format::AcaText;
+    if (text.substr(0, 3) == "\xEF\xBB\xBF")
+        text.remove_prefix(3);
+    while (!text.empty()) {
+        const size_t eol = text.find('\n');
+        const std::string_view line = trim(text.substr(0, eol));
+        text.remove_prefix(eol == std::string_view::npos ? text.size() : eol + 1);
+        if (line.empty() || line.front() == '#')
+            continue;
+        if (line.front() == '{')
+            return Format::CutsJson;
+        std::string_view first = trim(line.substr(0, line.find_first_of(", \t")));
+        if (first.size() >= 2 && first.front() == '"' && first.back() == '"')
+            first = first.substr(1, first.size() - 2);
+        if (equalsIgnoringCase(first, "trial"))
+            return Format::TableCsv;
+        if (equalsIgnoringCase(first, "start_frame"))
+            return Format::CutsCsv;
+        return Format::AcaText;
+    }
+    throw ParseError(path, 0, 0, "empty file; expected ground truth");
 }
 
 std::string normalisedTrial(std::string_view name)
@@ -246,49 +256,114 @@ std::string normalisedTrial(std::string_view name)
     return out;
 }
 
-GroundTruth parseCuts(TextScanner& scanner, const std::string& trialName)
+// Appends one segment of a cut list (CSV or JSON): rows must be contiguous. `fail(message,
+// column)` reports at the segment; column 0 is start_frame, 1 end_frame.
+template <typename Fail>
+void appendCutSegment(GroundTruth& truth, GroundTruthSegment segment, const Fail& fail)
 {
-    const CsvFields header = splitCsv(scanner.line());
+    if (segment.lastFrame < segment.firstFrame)
+        fail("end_frame " + std::to_string(segment.lastFrame) + " is before start_frame " + std::to_string(segment.firstFrame),
+             1);
+    if (!truth.segments.empty()) {
+        const int expected = truth.segments.back().lastFrame + 1;
+        if (segment.firstFrame != expected)
+            fail("start_frame " + std::to_string(segment.firstFrame) + " does not follow the previous row's end_frame "
+                     + std::to_string(expected - 1) + "; expected " + std::to_string(expected) + " (rows must be contiguous)",
+                 0);
+        truth.cuts.push_back({segment.firstFrame, segment.firstFrame, segment.firstFrame});
+    }
+    truth.segments.push_back(std::move(segment));
+}
+
+void finishCutList(GroundTruth& truth, const std::string& path, int line)
+{
+    if (truth.segments.empty())
+        throw ParseError(path, line, 0, "no segments; expected at least one start_frame,end_frame,label row");
+    truth.frameCount = truth.segments.back().lastFrame - truth.segments.front().firstFrame + 1;
+}
+
+GroundTruth parseCutsRows(CsvReader& csv, const std::string& trialName)
+{
     static constexpr std::array<std::string_view, 3> kHeader = {"start_frame", "end_frame", "label"};
-    if (header.count != kHeader.size() || header.tooMany)
-        scanner.fail("expected the header start_frame,end_frame,label");
-    for (size_t i = 0; i < kHeader.size(); ++i)
-        if (!equalsIgnoringCase(header.field[i], kHeader[i]))
-            scanner.fail("header column " + std::to_string(i + 1) + " is " + TextScanner::quote(header.field[i])
-                             + "; expected " + std::string(kHeader[i]),
-                         header.field[i]);
+    csv.next();
+    checkHeader(csv, kHeader, "start_frame,end_frame,label");
     GroundTruth truth;
     truth.trial = trialName;
-    while (nextContent(scanner)) {
-        const CsvFields f = splitCsv(scanner.line());
-        if (f.count != 3 || f.tooMany)
-            scanner.fail("row has " + std::string(f.tooMany ? "too many" : std::to_string(f.count))
-                         + " fields; expected 3 (start_frame,end_frame,label)");
+    while (csv.next()) {
+        if (csv.size() != 3)
+            csv.fail("row has " + std::to_string(csv.size()) + " fields; expected 3 (start_frame,end_frame,label)");
         GroundTruthSegment segment;
-        segment.firstFrame = frameField(scanner, f.field[0], "start_frame");
-        segment.lastFrame = frameField(scanner, f.field[1], "end_frame");
-        checkLabel(scanner, f.field[2], "a behaviour name in column 3");
-        segment.label = std::string(f.field[2]);
-        if (segment.lastFrame < segment.firstFrame)
-            scanner.fail("end_frame " + std::to_string(segment.lastFrame) + " is before start_frame "
-                             + std::to_string(segment.firstFrame),
-                         f.field[1]);
-        if (!truth.segments.empty()) {
-            const int expected = truth.segments.back().lastFrame + 1;
-            if (segment.firstFrame != expected)
-                scanner.fail("start_frame " + std::to_string(segment.firstFrame) + " does not follow the previous row's end_frame "
-                                 + std::to_string(expected - 1) + "; expected " + std::to_string(expected)
-                                 + " (rows must be contiguous)",
-                             f.field[0]);
-            truth.cuts.push_back({segment.firstFrame, segment.firstFrame, segment.firstFrame});
-        }
-        truth.segments.push_back(std::move(segment));
+        segment.firstFrame = csvFrame(csv, 0, "start_frame");
+        segment.lastFrame = csvFrame(csv, 1, "end_frame");
+        // An empty label is allowed: the cut writers write one for an unnamed segment.
+        segment.label = std::string(csv[2]);
+        appendCutSegment(truth, std::move(segment), [&](const std::string& message, size_t field) { csv.failAt(field, message); });
     }
-    if (truth.segments.empty())
-        throw ParseError(scanner.path(), scanner.lineNumber(), 0, "no rows after the header");
-    truth.frameCount = truth.segments.back().lastFrame - truth.segments.front().firstFrame + 1;
+    finishCutList(truth, csv.path(), csv.line());
     return truth;
 }
+
+// Line and column (1-based) of byte `offset` (0-based) of `text`.
+std::pair<int, int> lineAndColumn(std::string_view text, size_t offset)
+{
+    offset = std::min(offset, text.size());
+    const std::string_view before = text.substr(0, offset);
+    const int line = 1 + int(std::count(before.begin(), before.end(), '\n'));
+    const size_t lineStart = before.rfind('\n');
+    return {line, int(offset - (lineStart == std::string_view::npos ? 0 : lineStart + 1)) + 1};
+}
+
+int jsonFrame(const nlohmann::json& segment, const char* key, const std::string& path, size_t index)
+{
+    const auto it = segment.find(key);
+    const std::string where = "segment " + std::to_string(index + 1) + ": ";
+    if (it == segment.end())
+        throw ParseError(path, 0, 0, where + "missing \"" + key + "\"; expected a frame number");
+    if (!it->is_number_integer() || it->get<long long>() < 1 || it->get<long long>() > kMaxFrame)
+        throw ParseError(path, 0, 0, where + "\"" + key + "\" is " + it->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+                                         + "; expected a frame number >= 1");
+    return int(it->get<long long>());
+}
+
+// The JSON cut list `segment` writes: {..., "segments": [{"start_frame", "end_frame", "label"}, ...]}.
+GroundTruth parseCutsJson(std::string_view text, const std::string& path, const std::string& trialName)
+{
+    nlohmann::json document;
+    try {
+        document = nlohmann::json::parse(text.begin(), text.end());
+    } catch (const nlohmann::json::parse_error& e) {
+        // e.byte is 1-based, the byte at which parsing failed.
+        const auto [line, column] = lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+        const std::string what = e.what();
+        const size_t colon = what.find(": ");
+        throw ParseError(path, line, column, "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+    }
+    const auto segments = document.is_object() ? document.find("segments") : document.end();
+    if (!document.is_object() || segments == document.end() || !segments->is_array())
+        throw ParseError(path, 0, 0, "JSON without a \"segments\" array; expected a cut list as motioncuts-cli segment writes it");
+    GroundTruth truth;
+    truth.trial = trialName;
+    for (size_t i = 0; i < segments->size(); ++i) {
+        const nlohmann::json& s = (*segments)[i];
+        if (!s.is_object())
+            throw ParseError(path, 0, 0, "segment " + std::to_string(i + 1) + " is not an object; expected {\"start_frame\": ..., \"end_frame\": ..., \"label\": ...}");
+        GroundTruthSegment segment;
+        segment.firstFrame = jsonFrame(s, "start_frame", path, i);
+        segment.lastFrame = jsonFrame(s, "end_frame", path, i);
+        if (const auto label = s.find("label"); label != s.end()) {
+            if (!label->is_string())
+                throw ParseError(path, 0, 0, "segment " + std::to_string(i + 1) + ": \"label\" is not a string");
+            segment.label = label->get<std::string>();
+        }
+        appendCutSegment(truth, std::move(segment), [&](const std::string& message, size_t) {
+            throw ParseError(path, 0, 0, "segment " + std::to_string(i + 1) + ": " + message);
+        });
+    }
+    finishCutList(truth, path, 0);
+    return truth;
+}
+
+std::string stemOf(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 } // namespace
 
@@ -299,51 +374,75 @@ std::vector<GroundTruth> GroundTruthReader::readTable(const std::string& path)
 
 GroundTruth GroundTruthReader::readCutsCsv(const std::string& path)
 {
-    return parseCutsCsv(TextFile::read(path), path, std::filesystem::path(path).stem().string());
+    return parseCutsCsv(TextFile::read(path), path, stemOf(path));
+}
+
+GroundTruth GroundTruthReader::readCuts(const std::string& path)
+{
+    return parseCuts(TextFile::read(path), path, stemOf(path));
 }
 
 GroundTruth GroundTruthReader::read(const std::string& path, const std::string& trial)
 {
     const std::string text = TextFile::read(path);
-    TextScanner scanner(text, path);
     requireText(text, path);
-    if (sniff(scanner) == Format::CutsCsv)
-        return parseCutsCsv(text, path, trial.empty() ? std::filesystem::path(path).stem().string() : trial);
+    const Format format = sniff(text, path);
+    if (format == Format::CutsCsv || format == Format::CutsJson)
+        return parseCuts(text, path, trial.empty() ? stemOf(path) : trial);
     return parse(text, path, trial);
 }
 
 std::vector<GroundTruth> GroundTruthReader::parseTable(std::string_view text, const std::string& path)
 {
     requireText(text, path);
-    TextScanner scanner(text, path);
-    switch (sniff(scanner)) {
-    case Format::TableCsv:
-        return parseTableCsv(scanner);
-    case Format::AcaText:
+    switch (sniff(text, path)) {
+    case Format::TableCsv: {
+        CsvReader csv(text, path);
+        return parseTableCsv(csv);
+    }
+    case Format::AcaText: {
+        TextScanner scanner(text, path);
         return parseAcaText(scanner);
+    }
     case Format::CutsCsv:
+    case Format::CutsJson:
         break;
     }
-    scanner.fail("this is a plain cuts CSV (start_frame,end_frame,label); expected an ACA table");
+    throw ParseError(path, 1, 0, "this is a cut list (start_frame,end_frame,label); expected an ACA table");
 }
 
 GroundTruth GroundTruthReader::parseCutsCsv(std::string_view text, const std::string& path, const std::string& trialName)
 {
     requireText(text, path);
-    TextScanner scanner(text, path);
-    if (sniff(scanner) != Format::CutsCsv)
-        scanner.fail("expected the header start_frame,end_frame,label");
-    return parseCuts(scanner, trialName);
+    if (sniff(text, path) != Format::CutsCsv)
+        throw ParseError(path, 1, 0, "expected the header start_frame,end_frame,label");
+    CsvReader csv(text, path);
+    return parseCutsRows(csv, trialName);
+}
+
+GroundTruth GroundTruthReader::parseCuts(std::string_view text, const std::string& path, const std::string& trialName)
+{
+    requireText(text, path);
+    switch (sniff(text, path)) {
+    case Format::CutsCsv: {
+        CsvReader csv(text, path);
+        return parseCutsRows(csv, trialName);
+    }
+    case Format::CutsJson:
+        return parseCutsJson(text, path, trialName);
+    case Format::TableCsv:
+    case Format::AcaText:
+        break;
+    }
+    throw ParseError(path, 1, 0, "expected a cut list: the CSV header start_frame,end_frame,label or a JSON object");
 }
 
 GroundTruth GroundTruthReader::parse(std::string_view text, const std::string& path, const std::string& trial)
 {
     requireText(text, path);
-    {
-        TextScanner scanner(text, path);
-        if (sniff(scanner) == Format::CutsCsv)
-            return parseCuts(scanner, trial);
-    }
+    const Format format = sniff(text, path);
+    if (format == Format::CutsCsv || format == Format::CutsJson)
+        return parseCuts(text, path, trial);
     std::vector<GroundTruth> trials = parseTable(text, path);
     const std::string wanted = normalisedTrial(trial);
     if (wanted.empty()) {

@@ -17,15 +17,23 @@ namespace motioncuts {
 ///   frame count. b must increase (ParseError naming the line otherwise). Windows that are not
 ///   monotone (a > b or c < b in the original) are widened to hold the cut and clamped inside
 ///   the neighbouring segments, keeping the file's numbers wherever they make sense.
-/// - a plain cuts CSV `start_frame,end_frame,label`: 1-based inclusive, contiguous rows; each
-///   cut's window is [frame, frame].
+/// - a cut list as the project writes it (writeCutsCsv, writeCutsJson: `segment -o x.csv|x.json`,
+///   the editor's export): the CSV `start_frame,end_frame,label` (RFC 4180, read with
+///   CsvReader: quoted labels may hold commas, quotes and line breaks), or the JSON object
+///   with a `"segments": [{"start_frame", "end_frame", "label"}, ...]` array (other keys are
+///   ignored). 1-based inclusive, contiguous rows; labels may be empty; each cut's window is
+///   [frame, frame].
+/// The format is told by the content: a first line starting with '{' is JSON, a CSV header
+/// names its form, anything else is the ACA text table.
 /// All problems in a file throw ParseError (path, line, column, message).
 class GroundTruthReader {
 public:
     /// Every trial of an ACA table (.txt or .csv form), in file order.
     static std::vector<GroundTruth> readTable(const std::string& path);
-    /// A plain cuts CSV; the trial is named after the file's stem.
+    /// A cuts CSV (not JSON); the trial is named after the file's stem.
     static GroundTruth readCutsCsv(const std::string& path);
+    /// A cut list, CSV or JSON; the trial is named after the file's stem.
+    static GroundTruth readCuts(const std::string& path);
     /// Sniffs the format. With several trials picks `trial` ("86_01"; "86 01" also accepted);
     /// an error when `trial` is empty and the file holds several, or when it is not there.
     static GroundTruth read(const std::string& path, const std::string& trial = "");
@@ -34,6 +42,8 @@ public:
     static std::vector<GroundTruth> parseTable(std::string_view text, const std::string& pathForErrors);
     static GroundTruth parseCutsCsv(std::string_view text, const std::string& pathForErrors,
                                     const std::string& trialName = "");
+    static GroundTruth parseCuts(std::string_view text, const std::string& pathForErrors,
+                                 const std::string& trialName = "");
     static GroundTruth parse(std::string_view text, const std::string& pathForErrors, const std::string& trial = "");
 };
 

@@ -11,17 +11,36 @@
 
 namespace motioncuts {
 
-std::string TextFile::read(const std::string& path)
+void TextFile::requireRegularFile(const std::string& path)
 {
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
     if (ec || !fs::exists(status))
         throw ParseError(path, 0, 0, "cannot open file: no such file");
-    if (fs::is_directory(status))
+    switch (status.type()) {
+    case fs::file_type::regular:
+        return;
+    case fs::file_type::directory:
         throw ParseError(path, 0, 0, "is a directory, not a file");
-    if (!fs::is_regular_file(status))
+    case fs::file_type::fifo:
+        throw ParseError(path, 0, 0, "is a named pipe (FIFO), not a regular file");
+    case fs::file_type::socket:
+        throw ParseError(path, 0, 0, "is a socket, not a regular file");
+    case fs::file_type::character:
+    case fs::file_type::block:
+        throw ParseError(path, 0, 0, "is a device, not a regular file");
+    default:
         throw ParseError(path, 0, 0, "is not a regular file");
+    }
+}
+
+std::string TextFile::read(const std::string& path)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    // Only regular files: a FIFO or device could block forever or never end.
+    requireRegularFile(path);
     const std::uintmax_t size = fs::file_size(path, ec);
     if (ec)
         throw ParseError(path, 0, 0, "cannot read file size: " + ec.message());

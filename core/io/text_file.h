@@ -17,6 +17,10 @@ public:
     /// or another non-regular file, cannot be read, or is larger than kMaxBytes.
     /// An empty file is returned as an empty string (each parser reports it in its terms).
     static std::string read(const std::string& path);
+
+    /// Throws the ParseError read() gives when `path` is missing or not a regular file
+    /// ("is a directory, not a file", "is a named pipe (FIFO), not a regular file", ...).
+    static void requireRegularFile(const std::string& path);
 };
 
 } // namespace motioncuts

@@ -101,6 +101,53 @@ int countFrameLines(const std::filesystem::path& path)
     return frames;
 }
 
+TEST(ClipLoader, ParsesClipTextFromMemoryAsTheFileWouldRead)
+{
+    const std::string asf = (test::testDataDir() / "asf" / "minimal.asf").string();
+    const std::string amcPath = (test::testDataDir() / "amc" / "minimal.amc").string();
+    ClipLoadOptions options;
+    options.skeletonPath = asf;
+    const Clip fromFile = loadClip(amcPath, options);
+    const Clip fromText = parseClip(fixtureText("amc/minimal.amc"), "<stdin>", ClipFormat::Acclaim, options);
+    EXPECT_EQ(fromText.motionPath, "<stdin>");
+    EXPECT_EQ(fromText.skeletonPath, asf);
+    EXPECT_EQ(fromText.motion.frameCount(), fromFile.motion.frameCount());
+    EXPECT_EQ(fromText.motion.values, fromFile.motion.values);
+
+    const Clip bvh = parseClip(fixtureText("bvh/figure_cm.bvh"), "<stdin>", ClipFormat::Bvh, {});
+    EXPECT_EQ(bvh.format, ClipFormat::Bvh);
+    EXPECT_EQ(bvh.motionPath, "<stdin>");
+    EXPECT_EQ(bvh.motion.frameCount(), loadClip((test::testDataDir() / "bvh" / "figure_cm.bvh").string(), ClipLoadOptions{}).motion.frameCount());
+
+    try {
+        parseClip(fixtureText("amc/minimal.amc"), "<stdin>", ClipFormat::Acclaim, {});
+        FAIL() << "an AMC without a skeleton was accepted";
+    } catch (const ParseError& e) {
+        EXPECT_STREQ(e.what(), "<stdin>: an AMC clip needs its skeleton; pass --asf");
+    }
+}
+
+TEST(ClipLoader, FormatOptionOverridesTheExtension)
+{
+    TempDir dir;
+    const std::string take = dir.write("take.txt", fixtureText("bvh/figure_cm.bvh"));
+    ClipLoadOptions options;
+    options.format = ClipFormat::Bvh;
+    EXPECT_EQ(loadClip(take, options).format, ClipFormat::Bvh);
+}
+
+TEST(ClipLoader, DirectoryIsRefusedBeforeLookingForAnAsf)
+{
+    TempDir dir;
+    std::filesystem::create_directories(dir.path() / "takes.amc");
+    try {
+        loadClip((dir.path() / "takes.amc").string());
+        FAIL() << "a directory was accepted";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.message(), "is a directory, not a file");
+    }
+}
+
 TEST(ClipLoader, EveryCmuAmcReadsWithItsAsfAndHasTheReadmeFrameCount)
 {
     const auto root = test::sharedFile("cmu");

@@ -190,6 +190,103 @@ TEST(GroundTruthReader, AcaTextMatchesTheCsvAndTheDerivedSegmentTable)
     EXPECT_EQ(t09.frameCount, 4794);
 }
 
+TEST(GroundTruthReader, CutsCsvLabelsAreRfc4180Fields)
+{
+    // What writeCutsCsv writes for labels with commas, quotes and line breaks.
+    const GroundTruth t = GroundTruthReader::parse("start_frame,end_frame,label\r\n"
+                                                   "1,10,\"punch, hard\"\r\n"
+                                                   "11,20,\"say \"\"hi\"\"\"\r\n"
+                                                   "21,30,\"two\nlines\"\r\n"
+                                                   "31,40,\" lead\"\r\n"
+                                                   "41,50,\r\n",
+                                                   "mine.csv", "mine");
+    ASSERT_EQ(t.segments.size(), 5u);
+    EXPECT_EQ(t.trial, "mine");
+    EXPECT_EQ(t.segments[0].label, "punch, hard");
+    EXPECT_EQ(t.segments[1].label, "say \"hi\"");
+    EXPECT_EQ(t.segments[2].label, "two\nlines");
+    EXPECT_EQ(t.segments[3].label, " lead");
+    EXPECT_EQ(t.segments[4].label, ""); // unnamed segments are allowed in cut lists
+    EXPECT_EQ(t.frameCount, 50);
+    ASSERT_EQ(t.cuts.size(), 4u);
+    EXPECT_EQ(t.cuts[3].frame, 41);
+}
+
+TEST(GroundTruthReader, TableCsvLabelsMayBeQuoted)
+{
+    const auto all = GroundTruthReader::parseTable("trial,row,label,frame_a,frame_b,frame_c\n"
+                                                   "86_01,1,\"walk, slow\",40,50,60\n"
+                                                   "86_01,2,run,100,100,100\n",
+                                                   "t.csv");
+    ASSERT_EQ(all.size(), 1u);
+    EXPECT_EQ(all[0].segments[0].label, "walk, slow");
+    EXPECT_EQ(all[0].frameCount, 100);
+}
+
+TEST(GroundTruthReader, RowErrorsNameLineAndColumn)
+{
+    try {
+        GroundTruthReader::parse("start_frame,end_frame,label\n1,100,\"a\nb\"\n101, x,c\n", "e.csv");
+        FAIL() << "no error";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.line(), 4); // the quoted label spans lines 2 and 3
+        EXPECT_EQ(e.column(), 6);
+        EXPECT_EQ(e.message(), "expected an integer for end_frame, found 'x'");
+    }
+    try {
+        GroundTruthReader::parse("start_frame,end_frame,label\n1,100,walk,extra\n", "e.csv");
+        FAIL() << "no error";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_NE(e.message().find("row has 4 fields; expected 3"), std::string::npos) << e.what();
+    }
+}
+
+TEST(GroundTruthReader, ReadsTheJsonCutListSegmentWrites)
+{
+    const GroundTruth t = GroundTruthReader::read(fixture("cuts.json"));
+    EXPECT_EQ(t.trial, "cuts");
+    EXPECT_EQ(t.frameCount, 400);
+    ASSERT_EQ(t.segments.size(), 3u);
+    EXPECT_EQ(t.segments[1].label, "jump, high");
+    EXPECT_EQ(t.segments[2].label, "say \"hi\"");
+    ASSERT_EQ(t.cuts.size(), 2u);
+    EXPECT_EQ(t.cuts[0].frame, 101);
+    EXPECT_EQ(t.cuts[1].frame, 251);
+    EXPECT_EQ(t.cuts[1].windowFirst, 251);
+    EXPECT_EQ(t.cuts[1].windowLast, 251);
+    // Same numbers as the CSV form; readCuts and an explicit trial name agree.
+    const GroundTruth csv = GroundTruthReader::readCuts(fixture("cuts.csv"));
+    EXPECT_EQ(GroundTruthReader::readCuts(fixture("cuts.json")).frameCount, csv.frameCount);
+    EXPECT_EQ(GroundTruthReader::read(fixture("cuts.json"), "86_01").trial, "86_01");
+    EXPECT_THROW(GroundTruthReader::readTable(fixture("cuts.json")), ParseError);
+    EXPECT_THROW(GroundTruthReader::readCutsCsv(fixture("cuts.json")), ParseError);
+}
+
+TEST(GroundTruthReader, JsonErrorsSayWhatIsWrong)
+{
+    try {
+        GroundTruthReader::parse("{\n  \"segments\": [\n    {\"start_frame\": 1,, }\n  ]\n}\n", "e.json");
+        FAIL() << "no error";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.line(), 3);
+        EXPECT_EQ(e.column(), 23);
+        EXPECT_NE(e.message().find("invalid JSON: syntax error"), std::string::npos) << e.what();
+    }
+    try {
+        GroundTruthReader::parse(R"({"segments": [{"start_frame": 1, "end_frame": 2.5, "label": "x"}]})", "e.json");
+        FAIL() << "no error";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.message(), "segment 1: \"end_frame\" is 2.5; expected a frame number >= 1");
+    }
+    try {
+        GroundTruthReader::parse(R"({"segments": []})", "e.json");
+        FAIL() << "no error";
+    } catch (const ParseError& e) {
+        EXPECT_NE(e.message().find("no segments"), std::string::npos) << e.what();
+    }
+}
+
 TEST(GroundTruthReader, PlainCsvAsTableIsAnError)
 {
     EXPECT_THROW(GroundTruthReader::readTable(fixture("cuts.csv")), ParseError);

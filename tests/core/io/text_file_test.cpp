@@ -8,6 +8,8 @@
 
 #include <filesystem>
 
+#include <sys/stat.h>
+
 using motioncuts::ParseError;
 using motioncuts::TextFile;
 using motioncuts::test::TempDir;
@@ -51,6 +53,23 @@ TEST(TextFile, DirectoryIsRefused)
     TempDir dir;
     const std::string message = errorOf(dir.path().string());
     EXPECT_NE(message.find("is a directory, not a file"), std::string::npos) << message;
+}
+
+TEST(TextFile, FifoIsRefusedWithoutBlocking)
+{
+    TempDir dir;
+    const std::string fifo = (dir.path() / "pipe.amc").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    // Opening a FIFO with no writer would block: the refusal must come before any open().
+    const std::string message = errorOf(fifo);
+    EXPECT_EQ(message, fifo + ": is a named pipe (FIFO), not a regular file");
+    EXPECT_THROW(TextFile::requireRegularFile(fifo), ParseError);
+    EXPECT_NO_THROW(TextFile::requireRegularFile(dir.write("a.amc", "x")));
+}
+
+TEST(TextFile, DeviceIsRefused)
+{
+    EXPECT_EQ(errorOf("/dev/null"), "/dev/null: is a device, not a regular file");
 }
 
 TEST(TextFile, FileLargerThanTwoGibIsRefusedWithoutReading)
