@@ -10,6 +10,7 @@
 #include "core/engine/result_export.h"
 #include "core/engine/segmentation_engine.h"
 #include "core/io/atomic_file_writer.h"
+#include "core/io/csv_writer.h"
 #include "core/io/cuts_writer.h"
 
 #include <CLI/CLI.hpp>
@@ -39,16 +40,6 @@ struct ClipOutcome {
     int segments = 0;
     double seconds = 0.0;
 };
-
-std::string csvField(std::string text)
-{
-    if (text.find_first_of(",\"\n") == std::string::npos)
-        return text;
-    std::string quoted = "\"";
-    for (char c : text)
-        quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return quoted + "\"";
-}
 
 std::pair<int, int> parseShard(const std::string& text)
 {
@@ -143,20 +134,21 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
 
     // One summary per shard so that array tasks never write the same file; only shard 0
     // has the header, so `cat summary-*-of-N.csv` is one valid CSV.
-    std::string summary = shardIndex == 0 ? "clip,status,frames,segments,seconds,detail\n" : "";
+    CsvWriter summary;
+    if (shardIndex == 0)
+        summary.add("clip").add("status").add("frames").add("segments").add("seconds").add("detail").endRow();
     int ok = 0, skipped = 0, failed = 0;
     for (const ClipOutcome& o : outcomes) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.3f", o.seconds);
-        summary += csvField(o.clip) + ',' + o.status + ',' + std::to_string(o.frames) + ',' + std::to_string(o.segments) + ','
-                   + seconds + ',' + csvField(o.detail) + '\n';
+        summary.add(o.clip).add(o.status).add(o.frames).add(o.segments).addRaw(seconds).add(o.detail).endRow();
         ok += o.status == "ok";
         skipped += o.status == "skipped";
         failed += o.status == "error";
     }
     const std::string summaryName = shardCount == 1 ? "summary.csv"
                                                     : "summary-" + std::to_string(shardIndex) + "-of-" + std::to_string(shardCount) + ".csv";
-    AtomicFileWriter::writeFile(output / summaryName, summary, /*overwrite=*/true);
+    AtomicFileWriter::writeFile(output / summaryName, summary.text(), /*overwrite=*/true);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     out << ok << " segmented, " << skipped << " already done, " << failed << " failed, in " << wall << " s with " << jobs
         << " jobs; summary " << (output / summaryName).string() << '\n';
@@ -177,7 +169,7 @@ CommandAction addBatchCommand(CLI::App& app)
                         "the header only in shard 0's, so the shards concatenate into one CSV")
         ->capture_default_str();
     options->segmentation.addAll(*command);
-    options->clip.addTo(*command);
+    options->clip.addTo(*command, /*singleClip=*/false);
     // The help of sigma and K tells batch's own default.
     command->get_option("--sigma")->description("Sigma in working frames (default: chosen per clip)");
     command->get_option("--k")->description("Number of segments (default: chosen per clip)");

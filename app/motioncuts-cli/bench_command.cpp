@@ -219,7 +219,7 @@ CommandAction addBenchCommand(CLI::App& app)
     auto options = std::make_shared<BenchOptions>();
     CLI::App* command = app.add_subcommand("bench", "Time each stage of the pipeline and whole runs (medians of repeated runs)");
     command->add_option("clip", options->clipPath, "The clip (.amc); ignored with --splice");
-    options->clip.addTo(*command);
+    options->clip.addTo(*command, /*singleClip=*/false);
     options->segmentation.addSigma(*command);
     options->segmentation.addK(*command);
     options->segmentation.addWorkingFps(*command);

@@ -8,10 +8,18 @@
 
 #include <CLI/CLI.hpp>
 
+#include <iostream>
+#include <iterator>
+#include <stdexcept>
+
 namespace motioncuts::cli {
 
-void ClipOptions::addTo(CLI::App& command)
+void ClipOptions::addTo(CLI::App& command, bool singleClip)
 {
+    if (singleClip)
+        command.add_option("--input-format", inputFormat,
+                           "Format of the clip when its name does not tell; required when the clip is - (standard input)")
+            ->check(CLI::IsMember({"amc", "bvh"}));
     command.add_option("--asf", asfPath, "Skeleton file of an AMC clip (default: the .asf beside the .amc)");
     command.add_option("--fps", fps, "Capture rate of the AMC file in frames per second")
         ->capture_default_str()
@@ -40,7 +48,21 @@ Clip ClipOptions::load(const std::string& path) const
         if (!options.up)
             throw UsageError{"--up must be y or z"};
     }
-    return loadClip(path, options);
+    if (!inputFormat.empty() && inputFormat != "amc" && inputFormat != "bvh")
+        throw UsageError{"--input-format must be amc or bvh"};
+    if (!inputFormat.empty())
+        options.format = inputFormat == "bvh" ? ClipFormat::Bvh : ClipFormat::Acclaim;
+    if (path != "-")
+        return loadClip(path, options);
+
+    if (!options.format)
+        throw UsageError{"a clip read from standard input (-) needs --input-format amc|bvh"};
+    if (*options.format == ClipFormat::Acclaim && asfPath.empty())
+        throw UsageError{"an AMC clip read from standard input (-) needs --asf SKELETON.asf"};
+    const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+    if (std::cin.bad())
+        throw std::runtime_error("cannot read the clip from standard input");
+    return parseClip(text, kStdinName, *options.format, options);
 }
 
 } // namespace motioncuts::cli

@@ -243,9 +243,9 @@ CommandAction addEvaluateCommand(CLI::App& app)
     auto options = std::make_shared<EvaluateOptions>();
     CLI::App* command = app.add_subcommand(
         "evaluate", "Score every method against a ground truth (the paper's Fig. 7 table; with --sweep-sigma its Fig. 4)");
-    command->add_option("clips", options->clipPaths, "Clips (.amc) to evaluate")->required();
+    command->add_option("clips", options->clipPaths, "Clips (.amc or .bvh; - reads one from standard input) to evaluate")->required();
     command->add_option("--gt", options->groundTruthPath,
-                        "Ground truth: a cut list (start_frame,end_frame,label CSV) or an ACA trial table (.txt/.csv)")
+                        "Ground truth: a cut list as segment writes it (CSV or JSON) or an ACA trial table (.txt/.csv)")
         ->required();
     command->add_option("--trial", options->trial, "The ground truth's trial for a single clip (default: the clip's file name)");
     options->clip.addTo(*command);

@@ -153,7 +153,7 @@ CommandAction addExportCommand(CLI::App& app)
 {
     auto options = std::make_shared<ExportOptions>();
     CLI::App* command = app.add_subcommand("export", "Write frame ranges of a clip as AMC (with its ASF) or BVH files");
-    command->add_option("clip", options->clipPath, "The clip (.amc or .bvh)")->required();
+    command->add_option("clip", options->clipPath, "The clip (.amc or .bvh; - reads it from standard input)")->required();
     command->add_option("--range", options->ranges,
                         "FIRST:LAST source frame numbers, inclusive; repeat for several files (CLIP_FIRST-LAST.amc)")
         ->required()

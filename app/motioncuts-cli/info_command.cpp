@@ -96,7 +96,7 @@ CommandAction addInfoCommand(CLI::App& app)
 {
     auto options = std::make_shared<InfoOptions>();
     CLI::App* command = app.add_subcommand("info", "Describe a clip (AMC or BVH): skeleton, joints and their channels, unit, up axis, frames, rate");
-    command->add_option("clip", options->clipPath, "The clip (.amc)")->required();
+    command->add_option("clip", options->clipPath, "The clip (.amc or .bvh; - reads it from standard input)")->required();
     options->clip.addTo(*command);
     command->add_flag("--json", options->json, "Write the report as a JSON object");
     return [options](std::ostream& out, std::ostream&) { return runInfo(*options, out); };

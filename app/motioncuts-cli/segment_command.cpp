@@ -170,7 +170,7 @@ CommandAction addSegmentCommand(CLI::App& app)
 {
     auto options = std::make_shared<SegmentOptions>();
     CLI::App* command = app.add_subcommand("segment", "Segment a clip into behaviours and write the cut list");
-    command->add_option("clip", options->clipPath, "The clip (.amc)")->required();
+    command->add_option("clip", options->clipPath, "The clip (.amc or .bvh; - reads it from standard input)")->required();
     command->add_option("-o,--out", options->outPath, "Cut list to write: FILE.csv, FILE.json, or - for standard output")
         ->required();
     command->add_option("--format", options->format, "Cut-list format when the file name does not tell (default for -: csv)")

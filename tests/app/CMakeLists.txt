@@ -11,3 +11,13 @@ add_dependencies(motioncuts_cli_test motioncuts-cli)
 motioncuts_add_test(terminal_progress_test
   SOURCES terminal_progress_test.cpp
   LIBS motioncuts::cli_commands)
+
+# Every `motioncuts-cli ...` line of README.md's sh blocks, run against the built binary.
+motioncuts_add_test(readme_examples_test
+  SOURCES readme_examples_test.cpp
+  PROPERTIES TIMEOUT 600)
+target_compile_definitions(readme_examples_test PRIVATE MOTIONCUTS_CLI_PATH="$<TARGET_FILE:motioncuts-cli>"
+    MOTIONCUTS_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
+add_dependencies(readme_examples_test motioncuts-cli)
+# The tests are discovered from README.md when the binary is built: rebuild it when README.md changes.
+set_source_files_properties(readme_examples_test.cpp PROPERTIES OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)

@@ -24,6 +24,7 @@
 #include <set>
 #include <sstream>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,6 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using test::readBytes;
+using Json = nlohmann::json;
 
 struct CliRun {
     int exitCode = -1;
@@ -267,6 +269,120 @@ TEST_F(CliTest, EvaluatePrintsEveryMethodSideBySide)
     EXPECT_CONTAINS(r.out, "K = ground truth's segment count");
 }
 
+TEST_F(CliTest, EvaluateTakesTheCutListsSegmentWritesAsGroundTruth)
+{
+    // "Compare my hand-edited cuts with the automatic ones": segment once, edit a label so it
+    // needs quoting, then evaluate against that CSV and against the JSON.
+    const std::string demo = quoted(test::demoDataDir() / "demo.amc");
+    ASSERT_EQ(run("segment " + demo + " -k 6 -o " + quoted(m_dir / "mine.json")).exitCode, 0);
+    ASSERT_EQ(run("segment " + demo + " -k 6 -o " + quoted(m_dir / "mine.csv")).exitCode, 0);
+    std::string csv = readBytes(m_dir / "mine.csv");
+    const size_t firstLabel = csv.find(",segment");
+    ASSERT_NE(firstLabel, std::string::npos) << csv;
+    csv.replace(firstLabel + 1, csv.find('\n', firstLabel) - firstLabel - 1, "\"walk, then \"\"jump\"\"\"");
+    std::ofstream(m_dir / "mine.csv", std::ios::binary | std::ios::trunc) << csv;
+    ASSERT_EQ(GroundTruthReader::readCuts((m_dir / "mine.csv").string()).segments.front().label, "walk, then \"jump\"");
+
+    const Json written = Json::parse(readBytes(m_dir / "mine.json"));
+    std::vector<int> writtenCuts;
+    for (size_t i = 1; i < written["segments"].size(); ++i)
+        writtenCuts.push_back(written["segments"][i]["start_frame"]);
+    ASSERT_EQ(writtenCuts.size(), 5u);
+
+    for (const char* name : {"mine.csv", "mine.json"}) {
+        SCOPED_TRACE(name);
+        const CliRun r = run("evaluate --no-auto --json -k 6 --gt " + quoted(m_dir / name) + " " + demo);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const Json report = Json::parse(r.out);
+        ASSERT_EQ(report["clips"].size(), 1u);
+        const Json& clip = report["clips"][0];
+        EXPECT_EQ(clip["true_cuts"].get<std::vector<int>>(), writtenCuts);
+        // The default method finds (nearly) its own cuts again.
+        bool sawDefault = false;
+        for (const Json& row : clip["tables"][0]["rows"])
+            if (row["method"] == "exact (default)") {
+                sawDefault = true;
+                EXPECT_GE(row["f1"].get<double>(), 80.0) << r.out;
+            }
+        EXPECT_TRUE(sawDefault) << r.out;
+    }
+}
+
+TEST_F(CliTest, DashReadsTheClipFromStandardInput)
+{
+    const fs::path demoDir = test::demoDataDir();
+    const std::string asf = quoted(demoDir / "demo.asf");
+    const std::string amc = quoted(demoDir / "demo.amc");
+    const CliRun fromFile = run("info " + amc + " --json");
+    const CliRun piped = run("info - --input-format amc --asf " + asf + " --json < " + amc);
+    ASSERT_EQ(piped.exitCode, 0) << piped.err;
+    Json a = Json::parse(fromFile.out), b = Json::parse(piped.out);
+    EXPECT_EQ(b["frames"], a["frames"]);
+    EXPECT_EQ(b["dofs"], a["dofs"]);
+    EXPECT_EQ(b["clip"], "<stdin>");
+
+    // segment - -o -: the same cut list as from the file.
+    const CliRun cutsFromFile = run("segment " + amc + " -k 6 -o -");
+    const CliRun cutsPiped = run("segment - --input-format amc --asf " + asf + " -k 6 -o - < " + amc);
+    ASSERT_EQ(cutsPiped.exitCode, 0) << cutsPiped.err;
+    EXPECT_EQ(cutsPiped.out, cutsFromFile.out);
+
+    // A BVH needs no skeleton.
+    const fs::path bvh = test::testDataDir() / "bvh" / "figure_cm.bvh";
+    const CliRun bvhFile = run("info " + quoted(bvh) + " --json");
+    const CliRun bvhPiped = run("info - --input-format bvh --json < " + quoted(bvh));
+    ASSERT_EQ(bvhPiped.exitCode, 0) << bvhPiped.err;
+    EXPECT_EQ(Json::parse(bvhPiped.out)["frames"], Json::parse(bvhFile.out)["frames"]);
+    EXPECT_EQ(Json::parse(bvhPiped.out)["format"], "bvh");
+
+    // --input-format also overrides a misleading extension.
+    fs::copy_file(bvh, m_dir / "take.txt");
+    EXPECT_EQ(run("info " + quoted(m_dir / "take.txt") + " --input-format bvh").exitCode, 0);
+
+    // Errors in piped text name <stdin> and the line.
+    const CliRun broken = run("info - --input-format bvh < " + quoted(test::testDataDir() / "broken" / "bvh_no_root.bvh"));
+    EXPECT_EQ(broken.exitCode, 1);
+    EXPECT_CONTAINS(broken.err, "<stdin>:2:");
+}
+
+TEST_F(CliTest, DashWithoutWhatItNeedsIsAUsageError)
+{
+    const std::string amc = quoted(test::demoDataDir() / "demo.amc");
+    const CliRun noFormat = run("info - < " + amc);
+    EXPECT_EQ(noFormat.exitCode, 2);
+    EXPECT_CONTAINS(noFormat.err, "needs --input-format amc|bvh");
+    const CliRun noAsf = run("segment - --input-format amc -o - < " + amc);
+    EXPECT_EQ(noAsf.exitCode, 2);
+    EXPECT_CONTAINS(noAsf.err, "needs --asf");
+    EXPECT_EQ(run("info - --input-format fbx < " + amc).exitCode, 2);
+    // export keeps --format for what it writes; the input's is --input-format.
+    EXPECT_EQ(run("export - --input-format amc --asf " + quoted(test::demoDataDir() / "demo.asf") + " --range 1:10 --format bvh -o "
+                  + quoted(m_dir / "out") + " < " + amc)
+                  .exitCode,
+              0);
+    EXPECT_FALSE(fs::is_empty(m_dir / "out"));
+}
+
+TEST_F(CliTest, NonRegularFilesAreRefusedClearly)
+{
+    const CliRun dir = run("info " + quoted(m_dir));
+    EXPECT_EQ(dir.exitCode, 1);
+    EXPECT_CONTAINS(dir.err, m_dir.string() + ": is a directory, not a file");
+    const fs::path fifo = m_dir / "pipe.amc";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const CliRun pipe = run("info " + quoted(fifo) + " --asf " + quoted(test::demoDataDir() / "demo.asf"));
+    EXPECT_EQ(pipe.exitCode, 1);
+    EXPECT_CONTAINS(pipe.err, fifo.string() + ": is a named pipe (FIFO), not a regular file");
+    const fs::path bvhFifo = m_dir / "pipe.bvh";
+    ASSERT_EQ(::mkfifo(bvhFifo.c_str(), 0600), 0);
+    const CliRun bvhPipe = run("info " + quoted(bvhFifo));
+    EXPECT_EQ(bvhPipe.exitCode, 1);
+    EXPECT_CONTAINS(bvhPipe.err, "is a named pipe (FIFO), not a regular file");
+    const CliRun gt = run("evaluate --gt " + quoted(fifo) + " " + quoted(test::demoDataDir() / "demo.amc"));
+    EXPECT_EQ(gt.exitCode, 1);
+    EXPECT_CONTAINS(gt.err, "is a named pipe (FIFO), not a regular file");
+}
+
 TEST_F(CliTest, BatchIsResumableAndReportsABadClipWithoutStopping)
 {
     const fs::path input = m_dir / "in";
@@ -299,7 +415,6 @@ namespace {
 
 // ---- the generated command line: help, version, usage errors ---------------------------
 
-using Json = nlohmann::json;
 
 /// Every command as the CLI11 app declares it, so the tests follow the declarations.
 std::vector<const CLI::App*> declaredCommands(cli::CommandLine& commandLine)
