@@ -223,7 +223,14 @@ void MainWindow::buildActions()
     m_undoAction = m_undo->createUndoAction(this, tr("&Undo"));
     m_undoAction->setShortcut(QKeySequence::Undo);
     m_redoAction = m_undo->createRedoAction(this, tr("&Redo"));
-    m_redoAction->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+    // The platform's Redo keys, plus Ctrl+Shift+Z and Ctrl+Y where it lacks them: each key
+    // once (Linux's Redo already is Ctrl+Shift+Z; listing it twice makes the shortcut
+    // ambiguous, and Qt then triggers nothing).
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence& key : {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+        if (!redoKeys.contains(key))
+            redoKeys << key;
+    m_redoAction->setShortcuts(redoKeys);
     addAction(m_undoAction);
     addAction(m_redoAction);
     m_addCutAction = make(tr("&Add Cut at Playhead"), QKeySequence(tr("C")), tr("Split the segment under the playhead"));

@@ -32,7 +32,9 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QApplication>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -540,6 +542,40 @@ TEST_F(MainWindowTest, DroppingABvhOpensItWithoutAskingForASkeletonAndAProjectKe
     EXPECT_EQ(restored.clip()->format, ClipFormat::Bvh);
     EXPECT_EQ(restored.document()->cuts(), cuts);
     EXPECT_TRUE(otherDialogs.questions.isEmpty() && otherDialogs.errors.isEmpty());
+}
+
+TEST_F(MainWindowTest, EveryRedoKeyRedoesOnceThroughTheWindowsShortcuts)
+{
+    QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+    ASSERT_TRUE(window->openClip(QString::fromStdString((motioncuts::test::demoDataDir() / "demo.amc").string())));
+    ASSERT_TRUE(applied.wait(60000));
+    // Shortcuts reach only the active window.
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    // Seek into the middle of the plot with a real click, then add a cut there with its key.
+    QWidget* plot = window->similarityPlot();
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, QPoint(plot->width() / 2 + 7, plot->height() / 2));
+    const std::size_t before = window->document()->cuts().size();
+    QTest::keyClick(window.get(), Qt::Key_C);
+    ASSERT_EQ(window->document()->cuts().size(), before + 1)
+        << "C did not add a cut: " << window->statusBar()->currentMessage().toStdString() << " focus "
+        << (QApplication::focusWidget() ? QApplication::focusWidget()->metaObject()->className() : "none");
+
+    for (const QKeySequence& redo : {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)}) {
+        SCOPED_TRACE(redo.toString().toStdString());
+        QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier);
+        ASSERT_EQ(window->document()->cuts().size(), before) << "Ctrl+Z did not undo";
+        QTest::keySequence(window.get(), redo);
+        EXPECT_EQ(window->document()->cuts().size(), before + 1) << "the redo key did nothing";
+    }
+    // No key is bound twice in the window (Qt ignores an ambiguous shortcut).
+    QStringList keys;
+    for (QAction* action : window->findChildren<QAction*>())
+        for (const QKeySequence& key : action->shortcuts())
+            keys << key.toString();
+    const int total = int(keys.size());
+    keys.removeDuplicates();
+    EXPECT_EQ(int(keys.size()), total);
 }
 
 TEST_F(MainWindowTest, TheRecentFilesMenuListsTheOpenedClipAndReopensIt)
