@@ -19,15 +19,6 @@ namespace motioncuts {
 
 namespace {
 
-std::string folded(std::string_view name)
-{
-    std::string key(name);
-    for (char& c : key)
-        if (c >= 'A' && c <= 'Z')
-            c = char(c - 'A' + 'a');
-    return key;
-}
-
 bool isKeyword(std::string_view token) { return !token.empty() && token.front() == ':'; }
 
 using ParsedBone = AcclaimBoneDefinition;
@@ -303,7 +294,7 @@ void AsfParser::parseBone(int beginLine)
                 m_scanner.fail("expected a bone name after 'name'", item);
             if (haveName)
                 m_scanner.fail("second 'name' in one bone", name);
-            const auto [it, inserted] = m_byName.emplace(folded(name), int(m_fileBones.size()));
+            const auto [it, inserted] = m_byName.emplace(foldedCase(name), int(m_fileBones.size()));
             if (!inserted)
                 m_scanner.fail("duplicate bone name " + TextScanner::quote(name)
                                    + (it->second == 0 ? std::string(" (the root is always called root)")
@@ -438,7 +429,7 @@ void AsfParser::build()
     std::vector<int> parentOf(n, -1);
     std::vector<int> parentLine(n, 0);
     auto resolve = [this](const HierarchyName& ref) {
-        const auto it = m_byName.find(folded(ref.name));
+        const auto it = m_byName.find(foldedCase(ref.name));
         if (it == m_byName.end())
             failAt(ref.line, ref.column,
                    "bone " + TextScanner::quote(ref.name) + " in :hierarchy is not defined in :bonedata");

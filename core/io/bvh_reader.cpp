@@ -16,25 +16,6 @@ namespace motioncuts {
 
 namespace {
 
-bool equalsIgnoringCase(std::string_view a, std::string_view b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (size_t i = 0; i < a.size(); ++i)
-        if ((a[i] | 0x20) != (b[i] | 0x20))
-            return false;
-    return true;
-}
-
-std::string folded(std::string_view name)
-{
-    std::string key(name);
-    for (char& c : key)
-        if (c >= 'A' && c <= 'Z')
-            c = char(c - 'A' + 'a');
-    return key;
-}
-
 std::optional<Channel> bvhChannel(std::string_view name)
 {
     static constexpr std::pair<std::string_view, Channel> kNames[] = {
@@ -182,7 +163,7 @@ void BvhParser::parseHierarchy()
     joint.name = std::string(name);
     joint.translationReplacesOffset = true;
     joint.firstListedRotationFirst = false;
-    m_lineOfName.emplace(folded(name), m_scanner.lineNumber());
+    m_lineOfName.emplace(foldedCase(name), m_scanner.lineNumber());
     m_skeleton.joints.push_back(std::move(joint));
     parseJointBody(0, m_scanner.lineNumber(), braceOnLine);
 }
@@ -268,7 +249,7 @@ void BvhParser::parseJointBody(int top, int topLine, bool braceOnLine)
                 m_scanner.fail("a JOINT inside an End Site; expected '}'", token);
             bool jointBraceOnLine = false;
             const std::string_view name = jointName("JOINT", token, jointBraceOnLine);
-            const auto [it, inserted] = m_lineOfName.emplace(folded(name), m_scanner.lineNumber());
+            const auto [it, inserted] = m_lineOfName.emplace(foldedCase(name), m_scanner.lineNumber());
             if (!inserted)
                 m_scanner.fail("joint name " + TextScanner::quote(name) + " used twice (first at line "
                         + std::to_string(it->second) + ")",

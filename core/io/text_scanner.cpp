@@ -26,6 +26,14 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b)
     return true;
 }
 
+std::string foldedCase(std::string_view text)
+{
+    std::string key(text);
+    for (char& c : key)
+        c = lower(c);
+    return key;
+}
+
 TextScanner::TextScanner(std::string_view text, const std::string& path, std::string_view separators)
     : m_text(text)
     , m_path(path)

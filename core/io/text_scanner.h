@@ -194,4 +194,7 @@ inline std::string_view TextScanner::nextToken()
 /// ASCII case-insensitive equality (keywords and bone names).
 bool equalsIgnoringCase(std::string_view a, std::string_view b);
 
+/// `text` with ASCII letters lower-cased: the key under which readers look names up.
+std::string foldedCase(std::string_view text);
+
 } // namespace motioncuts
