@@ -59,10 +59,9 @@ void SkeletonGlWidget::releaseGl()
 
 void SkeletonGlWidget::setTrajectories(std::shared_ptr<const JointTrajectories> trajectories,
                                        std::vector<int> parents, std::vector<bool> leftSide, int firstFrame,
-                                       double fps, int rootPoint)
+                                       double fps)
 {
     m_trajectories = std::move(trajectories);
-    m_rootPoint = m_trajectories && rootPoint >= 0 && rootPoint < m_trajectories->jointCount ? rootPoint : 0;
     m_parents = std::move(parents);
     m_leftSide = std::move(leftSide);
     m_leftSide.resize(m_parents.size(), false);
@@ -119,7 +118,7 @@ int SkeletonGlWidget::currentRow() const
 
 glm::vec3 SkeletonGlWidget::rootAt(int row) const
 {
-    return m_trajectories && m_trajectories->jointCount > 0 ? glm::vec3(m_trajectories->at(row, m_rootPoint)) : glm::vec3(0.0f);
+    return m_trajectories && m_trajectories->jointCount > 0 ? glm::vec3(m_trajectories->at(row, 0)) : glm::vec3(0.0f);
 }
 
 void SkeletonGlWidget::setFrame(int frameNumber)

@@ -29,9 +29,9 @@ public:
 
     /// parents[j] is point j's parent (-1 for the top); a segment is drawn from each point to
     /// its parent. Trajectories row r is source frame firstFrame + r. `leftSide[j]` darkens
-    /// left-side segments so the figure reads in 3D; `rootPoint` is followed by the camera.
+    /// left-side segments so the figure reads in 3D. Point 0 is the root the camera follows.
     void setTrajectories(std::shared_ptr<const JointTrajectories> trajectories, std::vector<int> parents,
-                         std::vector<bool> leftSide, int firstFrame, double fps, int rootPoint = 0);
+                         std::vector<bool> leftSide, int firstFrame, double fps);
     void setFrame(int frameNumber);
     void setOverlay(const SegmentOverlay& overlay);
     void setFollowRoot(bool follow);
@@ -64,7 +64,6 @@ private:
     bool buildProgram(QOpenGLShaderProgram& program, const char* vert, const char* geom, const char* frag);
 
     std::shared_ptr<const JointTrajectories> m_trajectories;
-    int m_rootPoint = 0;
     std::vector<int> m_parents;
     std::vector<bool> m_leftSide;
     int m_firstFrame = 1;

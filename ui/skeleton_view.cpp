@@ -159,8 +159,9 @@ void SkeletonView::setClip(std::shared_ptr<const Clip> clip)
     for (int f = 0; f < all.frameCount; ++f)
         for (std::size_t p = 0; p < allParents.size(); ++p)
             if (kept[p] >= 0) trajectories->positions.push_back(all.at(f, int(p)));
+    // The root comes first among the body's points (parents precede children): point 0.
     m_gl->setTrajectories(std::move(trajectories), std::move(parents), std::move(left), m_clip->motion.firstFrame,
-                          m_clip->motion.fps, 0);
+                          m_clip->motion.fps);
 }
 
 void SkeletonView::setFrame(int frameNumber)
