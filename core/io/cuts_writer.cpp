@@ -69,7 +69,7 @@ void writeCutsJson(const std::filesystem::path& path, const std::vector<CutSegme
         nlohmann::ordered_json parsed;
         try {
             parsed = nlohmann::ordered_json::parse(value);
-        } catch (const nlohmann::json::parse_error& e) {
+        } catch (const nlohmann::json::exception& e) {
             throw std::invalid_argument("writeCutsJson: the value for key '" + key + "' is not JSON: " + e.what());
         }
         text += "  " + jsonQuoted(key) + ": " + dumpJson(parsed) + ",\n";

@@ -337,6 +337,15 @@ GroundTruth parseCutsJson(std::string_view text, const std::string& path, const 
         const std::string what = e.what();
         const size_t colon = what.find(": ");
         throw ParseError(path, line, column, "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+    } catch (const nlohmann::json::exception& e) {
+        // A number too large for a double ("number overflow parsing '1e999'") carries no
+        // position: point at the number it names.
+        std::string what = e.what();
+        what = what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2);
+        const size_t open = what.find('\''), close = what.rfind('\'');
+        const size_t at = open < close ? text.find(what.substr(open + 1, close - open - 1)) : std::string_view::npos;
+        const auto [line, column] = at == std::string_view::npos ? std::pair{0, 0} : lineAndColumn(text, at);
+        throw ParseError(path, line, column, "invalid JSON: " + what + "; expected a frame number");
     }
     const auto segments = document.is_object() ? document.find("segments") : document.end();
     if (!document.is_object() || segments == document.end() || !segments->is_array())
