@@ -83,6 +83,7 @@ nlohmann::ordered_json scoreRow(const char* name, const std::string& features, c
             {"f1_at_2_s", scored(2.0).f1},
             {"mean_boundary_error_seconds", e.meanBoundaryErrorSeconds},
             {"frame_accuracy_percent", frameAccuracy(r.cuts, r.labels, truth) * 100.0},
+            {"adjusted_rand_index", adjustedRandIndex(r.cuts, r.labels, truth)},
             {"ncut", r.ncutValue},
             {"ms", r.seconds * 1000.0},
             {"cuts", r.cuts}};
@@ -91,19 +92,19 @@ nlohmann::ordered_json scoreRow(const char* name, const std::string& features, c
 void printRow(std::ostream& out, const nlohmann::ordered_json& row)
 {
     char line[512];
-    std::snprintf(line, sizeof line, "  %-17s %-14s %7.1f %3d %3zu %6.1f %6.1f %6.1f %6.1f %6.1f %6.2f %6.1f %8.4f %8.1f  %s\n",
+    std::snprintf(line, sizeof line, "  %-17s %-14s %7.1f %3d %3zu %6.1f %6.1f %6.1f %6.1f %6.1f %6.2f %6.1f %5.2f %8.4f %8.1f  %s\n",
                   row["method"].get<std::string>().c_str(), row["features"].get<std::string>().c_str(),
                   row["sigma_frames"].get<double>(), row["k"].get<int>(), row["cut_count"].get<size_t>(),
                   row["precision"].get<double>(), row["recall"].get<double>(), row["f1"].get<double>(),
                   row["f1_at_0_5_s"].get<double>(), row["f1_at_2_s"].get<double>(),
                   row["mean_boundary_error_seconds"].get<double>(), row["frame_accuracy_percent"].get<double>(),
-                  row["ncut"].get<double>(), row["ms"].get<double>(), cutsText(row["cuts"].get<std::vector<int>>()).c_str());
+                  row["adjusted_rand_index"].get<double>(), row["ncut"].get<double>(), row["ms"].get<double>(), cutsText(row["cuts"].get<std::vector<int>>()).c_str());
     out << line;
 }
 
 void printHeader(std::ostream& out)
 {
-    out << "  method            features        sigma   K cut      P      R   F1@1 F1@.5   F1@2  err/s  acc%     Ncut       ms  cuts\n";
+    out << "  method            features        sigma   K cut      P      R   F1@1 F1@.5   F1@2  err/s  acc%   ARI     Ncut       ms  cuts\n";
 }
 
 } // namespace

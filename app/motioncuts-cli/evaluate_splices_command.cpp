@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
-// `evaluate-splices`: segmentation quality on seeded random splices of one subject's clips
-// (known cuts at the junctions), so that settings are chosen on data other than subject 86.
+// `evaluate-splices`: segmentation quality on seeded splices of single-behaviour clips (a
+// catalogue per data set), so that settings are chosen on data other than subject 86.
 #include "evaluate_splices_command.h"
 
 #include "core/engine/parameter_suggestion.h"
 #include "core/engine/segmentation_engine.h"
+#include "core/eval/behaviour_splicer.h"
 #include "core/eval/cut_evaluation.h"
-#include "core/eval/splice_builder.h"
+#include "core/eval/sample_summary.h"
+#include "core/eval/splice_catalogue.h"
 #include "core/io/clip_loader.h"
+#include "core/segment/behaviour_labels.h"
 #include "core/segment/exact_ncut.h"
 
 #include <CLI/CLI.hpp>
@@ -15,10 +18,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
-#include <numeric>
 #include <ostream>
 #include <random>
 
@@ -26,103 +28,131 @@ namespace motioncuts::cli {
 
 namespace {
 
-struct Score {
-    std::vector<double> f1;
-    std::vector<int> kError; ///< chosen K - true K (automatic K rows only)
+/// What one setting gave on one splice.
+struct Outcome {
+    std::vector<int> cuts;
+    std::vector<int> labels; ///< per segment; empty: every segment its own
+    int k = 0;               ///< segments chosen (automatic rows)
 };
 
-double mean(const std::vector<double>& v) { return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
+/// A row of the table: a setting run on every splice.
+struct Row {
+    std::string name;
+    bool automaticK = false; ///< the setting chose K itself: report K - true K
+    std::function<Outcome(SegmentationEngine&, const Clip&, int trueK)> run;
+};
 
-double median(std::vector<double> v)
+struct Scores {
+    std::vector<std::vector<double>> f1; ///< per tolerance, per splice
+    std::vector<double> ari, accuracy;
+    std::vector<int> kError;
+};
+
+std::string fixed(double v)
 {
-    if (v.empty())
-        return NAN;
-    std::sort(v.begin(), v.end());
-    const size_t h = v.size() / 2;
-    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
 }
 
-/// The rows printed, in order of first appearance.
+/// Rows in order of first appearance, scores merged over data sets.
 class Table {
 public:
-    Score& operator[](const std::string& name)
+    explicit Table(size_t tolerances) : m_tolerances(tolerances) {}
+
+    Scores& operator[](const std::string& name)
     {
-        if (!m_scores.count(name))
+        if (!m_scores.count(name)) {
             m_order.push_back(name);
+            m_scores[name].f1.resize(m_tolerances);
+        }
         return m_scores[name];
     }
-    void print(std::ostream& out, const std::string& title) const
-    {
-        out << "-- " << title << '\n';
-        out << "  setting                                                 n  meanF1  medF1  |dK|  dK<0  dK>0\n";
-        for (const std::string& name : m_order) {
-            const Score& s = m_scores.at(name);
-            char line[256];
-            if (s.kError.empty()) {
-                std::snprintf(line, sizeof line, "  %-54s %3zu  %6.1f %6.1f\n", name.c_str(), s.f1.size(), mean(s.f1), median(s.f1));
-            } else {
-                double abs = 0.0;
-                int under = 0, over = 0;
-                for (int e : s.kError) {
-                    abs += std::abs(e);
-                    under += e < 0;
-                    over += e > 0;
-                }
-                std::snprintf(line, sizeof line, "  %-54s %3zu  %6.1f %6.1f %5.2f %5d %5d\n", name.c_str(), s.f1.size(),
-                              mean(s.f1), median(s.f1), abs / double(s.kError.size()), under, over);
-            }
-            out << line;
-        }
-    }
+
     void merge(const Table& other)
     {
         for (const std::string& name : other.m_order) {
-            Score& s = (*this)[name];
-            const Score& o = other.m_scores.at(name);
-            s.f1.insert(s.f1.end(), o.f1.begin(), o.f1.end());
+            Scores& s = (*this)[name];
+            const Scores& o = other.m_scores.at(name);
+            for (size_t t = 0; t < m_tolerances; ++t)
+                s.f1[t].insert(s.f1[t].end(), o.f1[t].begin(), o.f1[t].end());
+            s.ari.insert(s.ari.end(), o.ari.begin(), o.ari.end());
+            s.accuracy.insert(s.accuracy.end(), o.accuracy.begin(), o.accuracy.end());
             s.kError.insert(s.kError.end(), o.kError.begin(), o.kError.end());
         }
     }
 
+    void print(std::ostream& out, const std::string& title, const std::vector<double>& tolerances) const
+    {
+        out << "-- " << title << "\n  " << pad("setting", 56) << "   n";
+        for (double t : tolerances)
+            out << "  " << pad("F1@" + fixed(t) + "s", t == 1.0 ? 13 : 7);
+        out << "    ARI   acc  |dK|  dK<0 dK=0 dK>0\n";
+        for (const std::string& name : m_order) {
+            const Scores& s = m_scores.at(name);
+            char cell[64];
+            out << "  " << pad(name, 56);
+            std::snprintf(cell, sizeof cell, " %3zu", s.f1.front().size());
+            out << cell;
+            for (size_t t = 0; t < tolerances.size(); ++t) {
+                const SampleSummary sum = SampleSummary::of(s.f1[t]);
+                if (tolerances[t] == 1.0)
+                    std::snprintf(cell, sizeof cell, "  %5.1f +- %4.1f", sum.mean, sum.halfWidth95);
+                else
+                    std::snprintf(cell, sizeof cell, "  %7.1f", sum.mean);
+                out << cell;
+            }
+            std::snprintf(cell, sizeof cell, "  %5.2f %5.1f", SampleSummary::of(s.ari).mean,
+                          100.0 * SampleSummary::of(s.accuracy).mean);
+            out << cell;
+            if (!s.kError.empty()) {
+                double abs = 0.0;
+                int under = 0, exact = 0, over = 0;
+                for (int e : s.kError) {
+                    abs += std::abs(e);
+                    under += e < 0;
+                    exact += e == 0;
+                    over += e > 0;
+                }
+                std::snprintf(cell, sizeof cell, " %5.2f %5d %4d %4d", abs / double(s.kError.size()), under, exact, over);
+                out << cell;
+            }
+            out << '\n';
+        }
+        // The automatic rows' K error, value by value.
+        for (const std::string& name : m_order) {
+            const Scores& s = m_scores.at(name);
+            if (s.kError.empty())
+                continue;
+            std::map<int, int> histogram;
+            for (int e : s.kError)
+                ++histogram[e];
+            out << "  K - true K, " << name << ":";
+            for (const auto& [e, n] : histogram)
+                out << ' ' << (e > 0 ? "+" : "") << e << " x" << n;
+            out << '\n';
+        }
+    }
+
 private:
+    static std::string pad(const std::string& s, size_t width) { return s.size() >= width ? s : s + std::string(width - s.size(), ' '); }
+
+    size_t m_tolerances;
     std::vector<std::string> m_order;
-    std::map<std::string, Score> m_scores;
+    std::map<std::string, Scores> m_scores;
 };
 
 using Objective = ExactNcutParams::Objective;
 
-/// --objective names, in the order given.
-std::vector<Objective> objectiveList(const std::vector<std::string>& names)
+Objective objectiveFromName(const std::string& name)
 {
-    std::vector<Objective> out;
-    for (const std::string& item : names) {
-        if (item == "ncut")
-            out.push_back(Objective::NormalizedCut);
-        else if (item == "null")
-            out.push_back(Objective::NullNormalizedCut);
-        else if (item == "excess")
-            out.push_back(Objective::ExcessCut);
-        else if (item == "kkm")
-            out.push_back(Objective::KernelKMeans);
-        else
-            throw UsageError{"--objective takes a comma list of ncut, null, excess, kkm; got " + item};
-    }
-    return out;
-}
-
-const char* objectiveName(Objective o)
-{
-    switch (o) {
-    case Objective::NormalizedCut:
-        return "ncut";
-    case Objective::NullNormalizedCut:
-        return "null-norm cut";
-    case Objective::ExcessCut:
-        return "excess cut";
-    case Objective::KernelKMeans:
-        return "kernel k-means";
-    }
-    return "?";
+    if (name == "null")
+        return Objective::NullNormalizedCut;
+    if (name == "excess")
+        return Objective::ExcessCut;
+    if (name == "kkm")
+        return Objective::KernelKMeans;
+    return Objective::NormalizedCut;
 }
 
 /// The engine's exact method with another DP objective: same features, graph and minimum
@@ -140,191 +170,255 @@ std::vector<int> exactCuts(SegmentationEngine& engine, const Clip& clip, const S
     return cuts;
 }
 
-std::string fixed(double v)
+/// The working rows of source frame numbers `cuts` (each the first row at or after it).
+std::vector<int> workingRows(const FeatureMatrix& features, const Clip& clip, const std::vector<int>& cuts)
 {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", v);
-    return text;
+    std::vector<int> rows;
+    for (int cut : cuts) {
+        const int source = cut - clip.motion.firstFrame;
+        rows.push_back(int(std::lower_bound(features.sourceRows.begin(), features.sourceRows.end(), source)
+                           - features.sourceRows.begin()));
+    }
+    return rows;
+}
+
+Outcome outcomeOf(const SegmentationResult& result) { return {result.cuts, result.labels, result.segmentCount()}; }
+
+std::pair<int, int> countRange(const std::string& text, const char* option)
+{
+    const auto dash = text.find('-');
+    try {
+        const int low = std::stoi(text.substr(0, dash));
+        return {low, dash == std::string::npos ? low : std::stoi(text.substr(dash + 1))};
+    } catch (const std::exception&) {
+        throw UsageError{std::string(option) + " takes M or A-B"};
+    }
+}
+
+/// Every row of the table, in order: the default (with true and automatic K), its variants,
+/// then the paper's method and Barbič et al.'s baselines.
+std::vector<Row> tableRows(const EvaluateSplicesOptions& options)
+{
+    SegmentationParams base;
+    base.minSegmentSeconds = options.segmentation.minSegmentSeconds;
+    const std::vector<double> windows = options.windowSeconds.empty() ? std::vector<double>{base.featureWindowSeconds} : options.windowSeconds;
+    const std::vector<double> sigmas = options.sigmaSeconds.empty() ? std::vector<double>{base.sigmaSeconds()} : options.sigmaSeconds;
+
+    SuggestionOptions chosen;
+    if (options.kRule == "separation")
+        chosen.kRule = KRule::Separation;
+    else if (options.kRule == "penalised")
+        chosen.kRule = KRule::Penalised;
+    chosen.kThreshold = options.kThreshold;
+    if (!options.autoSigmas.empty())
+        chosen.sigmaSeconds = options.autoSigmas;
+    std::vector<std::pair<std::string, SuggestionOptions>> autos;
+    if (!options.noAuto) {
+        autos.emplace_back("auto sigma and K", chosen);
+        if (options.sweep) {
+            for (double t : {0.5, 0.75, 1.0, 1.5, 2.0, 3.0}) {
+                SuggestionOptions o = chosen;
+                o.kRule = KRule::Separation;
+                o.kThreshold = t;
+                autos.emplace_back("auto, separation >= " + fixed(t), o);
+            }
+            for (double t : {0.01, 0.02, 0.03, 0.05, 0.08, 0.12}) {
+                SuggestionOptions o = chosen;
+                o.kRule = KRule::Penalised;
+                o.kThreshold = t;
+                autos.emplace_back("auto, penalised " + fixed(t), o);
+            }
+        }
+    }
+
+    std::vector<Row> rows;
+    const bool oneWindow = windows.size() == 1 && options.windowSeconds.empty();
+    for (double window : windows) {
+        const std::string prefix = oneWindow ? "default" : "window " + fixed(window) + " s";
+        SegmentationParams p = base;
+        p.featureWindowSeconds = window;
+        for (double sigma : sigmas) {
+            SegmentationParams q = p;
+            q.sigmaFrames = sigma * q.workingFps;
+            const std::string s = ", sigma " + fixed(sigma) + " s, K=truth";
+            rows.push_back({prefix + s, false, [q](SegmentationEngine& engine, const Clip&, int k) {
+                                SegmentationParams r = q;
+                                r.k = k;
+                                return outcomeOf(engine.run(r));
+                            }});
+            for (double threshold : options.mergeThresholds)
+                rows.push_back({prefix + ", labels merged below " + fixed(threshold) + s, false,
+                                [q, threshold](SegmentationEngine& engine, const Clip& clip, int k) {
+                                    SegmentationParams r = q;
+                                    r.k = k;
+                                    Outcome o = outcomeOf(engine.run(r));
+                                    const auto features = engine.features(r);
+                                    BehaviourLabelParams labels;
+                                    labels.mergeThreshold = threshold;
+                                    o.labels = behaviourLabels(features->values, workingRows(*features, clip, o.cuts), labels);
+                                    return o;
+                                }});
+            if (options.unrefined)
+                rows.push_back({prefix + " unrefined" + s, false, [q](SegmentationEngine& engine, const Clip&, int k) {
+                                    SegmentationParams r = q;
+                                    r.k = k;
+                                    r.refineCuts = false;
+                                    return outcomeOf(engine.run(r));
+                                }});
+            for (const std::string& name : options.objectives)
+                rows.push_back({prefix + ", exact " + name + s, false,
+                                [q, objective = objectiveFromName(name)](SegmentationEngine& engine, const Clip& clip, int k) {
+                                    SegmentationParams r = q;
+                                    r.k = k;
+                                    std::vector<int> cuts = exactCuts(engine, clip, r, objective);
+                                    return Outcome{cuts, {}, k};
+                                }});
+        }
+        for (const auto& [name, suggestion] : autos)
+            rows.push_back({prefix + ", " + name, true, [p, suggestion](SegmentationEngine& engine, const Clip&, int) {
+                                SegmentationParams q = p;
+                                q.autoSigma = q.autoK = true;
+                                const ParameterSuggestion chosenParams = suggestParameters(engine, q, {}, suggestion);
+                                q.autoSigma = q.autoK = false;
+                                q.sigmaFrames = chosenParams.sigmaFrames;
+                                q.k = chosenParams.k;
+                                return outcomeOf(engine.run(q));
+                            }});
+    }
+    if (!options.noBaselines) {
+        for (double sigma : sigmas)
+            for (Method method : {Method::Spectral, Method::Exact}) {
+                SegmentationParams q = base;
+                q.method = method;
+                q.featureSet = FeatureSet::RootDistances;
+                q.sigmaFrames = sigma * q.workingFps;
+                rows.push_back({std::string("paper features, ") + (method == Method::Spectral ? "spectral (paper)" : "exact")
+                                    + ", sigma " + fixed(sigma) + " s, K=truth",
+                                false, [q](SegmentationEngine& engine, const Clip&, int k) {
+                                    SegmentationParams r = q;
+                                    r.k = k;
+                                    return outcomeOf(engine.run(r));
+                                }});
+            }
+        for (Method method : {Method::Pca, Method::Ppca, Method::Gmm}) {
+            SegmentationParams q = base;
+            q.method = method;
+            q.featureSet = FeatureSet::Quaternions;
+            const bool automatic = method != Method::Gmm;
+            rows.push_back({std::string(method == Method::Pca ? "PCA" : method == Method::Ppca ? "PPCA" : "GMM")
+                                + " (Barbic et al.), " + (automatic ? "own K" : "K=truth"),
+                            automatic, [q](SegmentationEngine& engine, const Clip&, int k) {
+                                SegmentationParams r = q;
+                                r.k = k;
+                                return outcomeOf(engine.run(r));
+                            }});
+        }
+    }
+    return rows;
+}
+
+/// Loads a catalogue's clips and its splicer.
+BehaviourSplicer splicerFor(const SpliceCatalogue& catalogue, const BehaviourSpliceOptions& options)
+{
+    std::vector<Clip> clips;
+    std::vector<std::string> behaviours;
+    for (const CatalogueClip& entry : catalogue.clips) {
+        ClipLoadOptions load;
+        load.skeletonPath = entry.skeletonPath;
+        clips.push_back(loadClip(entry.motionPath, load));
+        behaviours.push_back(entry.behaviour);
+    }
+    return BehaviourSplicer(std::move(clips), std::move(behaviours), options);
 }
 
 } // namespace
 
 EvaluateSplicesOptions::EvaluateSplicesOptions()
-    : fadeSeconds(SpliceOptions{}.crossFadeSeconds)
-    , windowSeconds{SegmentationParams{}.featureWindowSeconds}
+    : minRunSeconds(BehaviourSpliceOptions{}.minRunSeconds)
+    , maxTakeSeconds(BehaviourSpliceOptions{}.maxTakeSeconds)
+    , fadeSeconds(SpliceOptions{}.crossFadeSeconds)
     , kThreshold(SuggestionOptions{}.kThreshold)
 {
 }
 
 int runEvaluateSplices(const EvaluateSplicesOptions& options, std::ostream& out)
 {
-    if (options.folders.empty())
-        throw UsageError{"evaluate-splices needs at least one subject folder (one ASF and its AMC clips)"};
-    const unsigned seed = unsigned(options.seed);
-    const int count = options.count;
-    int minParts = 4, maxParts = 4;
-    {
-        const std::string& parts = options.clipsPerSplice;
-        const auto dash = parts.find('-');
-        try {
-            minParts = std::stoi(parts.substr(0, dash));
-            maxParts = dash == std::string::npos ? minParts : std::stoi(parts.substr(dash + 1));
-        } catch (const std::exception&) {
-            throw UsageError{"--clips-per-splice takes M or A-B"};
-        }
-    }
-    if (count < 1 || minParts < 2 || maxParts < minParts)
-        throw UsageError{"need --count >= 1 and --clips-per-splice >= 2"};
-    const int maxFrames = options.maxFrames;
-    SpliceOptions spliceOptions;
-    spliceOptions.crossFadeSeconds = options.fadeSeconds;
+    if (options.catalogues.empty())
+        throw UsageError{"evaluate-splices needs at least one catalogue (clip,skeleton,behaviour,reason CSV)"};
+    const auto [minBehaviours, maxBehaviours] = countRange(options.behavioursPerSplice, "--behaviours");
+    if (options.count < 1 || minBehaviours < 2 || maxBehaviours < minBehaviours)
+        throw UsageError{"need --count >= 1 and --behaviours >= 2"};
+    BehaviourSpliceOptions spliceOptions;
+    spliceOptions.minBehaviours = minBehaviours;
+    spliceOptions.maxBehaviours = maxBehaviours;
+    spliceOptions.recurrence = options.recurrence;
+    spliceOptions.minRunSeconds = options.minRunSeconds;
+    spliceOptions.maxTakeSeconds = options.maxTakeSeconds;
+    spliceOptions.splice.crossFadeSeconds = options.fadeSeconds;
 
-    SegmentationParams base;
-    base.minSegmentSeconds = options.segmentation.minSegmentSeconds;
-    const std::vector<double>& windows = options.windowSeconds;
-    const std::vector<double>& fixedSigmas = options.sigmaSeconds;
-    // --objective: exact rows for each DP objective (default: the engine's own, through run()).
-    const bool objectiveRows = !options.objectives.empty();
-    const std::vector<Objective> objectives = objectiveList(options.objectives);
-
-    // Automatic-K variants: the default, or (--sweep) a grid over both rules.
-    struct AutoVariant {
-        std::string name;
-        SuggestionOptions options;
-    };
-    SuggestionOptions chosen;
-    if (!options.kRule.empty()) {
-        if (options.kRule == "separation")
-            chosen.kRule = KRule::Separation;
-        else if (options.kRule == "penalised")
-            chosen.kRule = KRule::Penalised;
-        else
-            throw UsageError{"--k-rule is separation or penalised"};
-    }
-    chosen.kThreshold = options.kThreshold;
-    if (!options.autoSigmas.empty())
-        chosen.sigmaSeconds = options.autoSigmas;
-    std::vector<AutoVariant> autos{{"auto (as configured)", chosen}};
-    if (options.sweep) {
-        for (double t : {0.5, 0.75, 1.0, 1.5, 2.0, 3.0}) {
-            SuggestionOptions o = chosen;
-            o.kRule = KRule::Separation;
-            o.kThreshold = t;
-            autos.push_back({"auto separation >= " + fixed(t), o});
-        }
-        for (double t : {0.01, 0.02, 0.03, 0.05, 0.08, 0.12}) {
-            SuggestionOptions o = chosen;
-            o.kRule = KRule::Penalised;
-            o.kThreshold = t;
-            autos.push_back({"auto penalised " + fixed(t), o});
-        }
-    }
-
-    const std::vector<AutoVariant> noAutos;
-    const std::vector<AutoVariant>& autoRows = options.noAuto ? noAutos : autos;
-
-    Table all;
-    for (size_t dirIndex = 0; dirIndex < options.folders.size(); ++dirIndex) {
-        const std::filesystem::path dir = options.folders[dirIndex];
-        std::vector<std::filesystem::path> amcs;
-        for (const auto& entry : std::filesystem::directory_iterator(dir))
-            if (entry.path().extension() == ".amc")
-                amcs.push_back(entry.path());
-        std::sort(amcs.begin(), amcs.end());
-        std::vector<Clip> clips;
-        for (const auto& path : amcs) {
-            Clip clip = loadClip(path.string());
-            if (clip.motion.frameCount() <= maxFrames)
-                clips.push_back(std::move(clip));
-        }
-        out << "== " << dir.string() << ": " << clips.size() << " clips of <= " << maxFrames << " frames\n";
-        if (int(clips.size()) < minParts) {
-            out << "   skipped: fewer clips than --clips-per-splice\n";
+    const std::vector<Row> rows = tableRows(options);
+    Table all(options.tolerances.size());
+    for (size_t setIndex = 0; setIndex < options.catalogues.size(); ++setIndex) {
+        const SpliceCatalogue catalogue = SpliceCatalogue::read(options.catalogues[setIndex], options.root);
+        const BehaviourSplicer splicer = splicerFor(catalogue, spliceOptions);
+        out << "== " << catalogue.name << ": " << splicer.clipCount() << " clips of " << splicer.behaviourCount()
+            << " behaviours\n";
+        if (!splicer.canSplice()) {
+            out << "   skipped: no skeleton has clips of " << minBehaviours << " behaviours\n";
             continue;
         }
-        std::seed_seq seq{seed, unsigned(dirIndex)};
+        std::seed_seq seq{unsigned(options.seed), unsigned(setIndex)};
         std::mt19937 rng(seq);
-        Table table;
-        for (int splice = 0; splice < count; ++splice) {
-            const int parts = std::uniform_int_distribution<int>(minParts, std::min(maxParts, int(clips.size())))(rng);
-            std::vector<size_t> order(clips.size());
-            std::iota(order.begin(), order.end(), size_t(0));
-            std::shuffle(order.begin(), order.end(), rng);
-            std::vector<Clip> chosenClips;
-            for (int p = 0; p < parts; ++p)
-                chosenClips.push_back(clips[order[size_t(p)]]);
-            const Splice s = SpliceBuilder::build(chosenClips, spliceOptions);
-            const GroundTruth truth = s.groundTruth();
+        Table table(options.tolerances.size());
+        double seconds = 0.0;
+        for (int n = 0; n < options.count; ++n) {
+            const BehaviourSplice splice = splicer.next(rng);
+            const GroundTruth& truth = splice.truth;
             const int trueK = int(truth.segments.size());
-            auto clip = std::make_shared<const Clip>(s.clip);
+            seconds += splice.clip.motion.durationSeconds();
+            auto clip = std::make_shared<const Clip>(splice.clip);
             SegmentationEngine engine(clip);
-            EvaluationOptions evalOptions;
-            evalOptions.fps = clip->motion.fps;
-            auto f1 = [&](const std::vector<int>& cuts) { return evaluateCuts(cuts, truth, evalOptions).f1; };
             if (options.verbose)
-                out << "   " << truth.trial << " (" << clip->motion.frameCount() << " frames, K " << trueK << ")\n";
-
-            if (!options.noBaselines) {
-                for (double sigma : fixedSigmas) {
-                    SegmentationParams p = base;
-                    p.method = Method::Spectral;
-                    p.featureSet = FeatureSet::RootDistances;
-                    p.sigmaFrames = sigma * p.workingFps;
-                    p.k = trueK;
-                    table["spectral (paper) root distances, sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(engine.run(p).cuts));
+                out << "   " << truth.trial << " (" << clip->motion.frameCount() << " frames, K " << trueK << ", "
+                    << splice.sameBehaviourJunctions << " junctions inside behaviours)\n";
+            for (const Row& row : rows) {
+                const Outcome o = row.run(engine, *clip, trueK);
+                Scores& s = table[row.name];
+                for (size_t t = 0; t < options.tolerances.size(); ++t) {
+                    EvaluationOptions eval;
+                    eval.fps = clip->motion.fps;
+                    eval.toleranceSeconds = options.tolerances[t];
+                    s.f1[t].push_back(evaluateCuts(o.cuts, truth, eval).f1);
                 }
-            }
-            for (double window : windows) {
-                const std::string w = "window " + fixed(window) + " s: ";
-                SegmentationParams p = base;
-                p.featureWindowSeconds = window;
-                if (!options.noBaselines || objectiveRows)
-                    for (double sigma : fixedSigmas) {
-                        SegmentationParams q = p;
-                        q.sigmaFrames = sigma * q.workingFps;
-                        q.k = trueK;
-                        auto report = [&](const std::string& name, const std::vector<int>& cuts) {
-                            table[w + name + ", sigma " + fixed(sigma) + " s, K=truth"].f1.push_back(f1(cuts));
-                            if (!options.verbose)
-                                return;
-                            out << "     " << w << name << " sigma " << sigma << " s K=truth cuts:";
-                            for (int c : cuts)
-                                out << ' ' << c;
-                            out << " (true:";
-                            for (int c : s.cutFrames)
-                                out << ' ' << c;
-                            out << ")\n";
-                        };
-                        if (!objectiveRows) {
-                            report("exact", engine.run(q).cuts);
-                            SegmentationParams unrefined = q;
-                            unrefined.refineCuts = false;
-                            report("exact unrefined", engine.run(unrefined).cuts);
-                        }
-                        for (Objective o : objectives)
-                            report(std::string("exact ") + objectiveName(o), exactCuts(engine, *clip, q, o));
-                    }
-                for (const AutoVariant& variant : autoRows) {
-                    SegmentationParams q = p;
-                    q.autoSigma = q.autoK = true;
-                    const ParameterSuggestion suggestion = suggestParameters(engine, q, {}, variant.options);
-                    q.autoSigma = q.autoK = false;
-                    q.sigmaFrames = suggestion.sigmaFrames;
-                    q.k = suggestion.k;
-                    Score& score = table[w + variant.name];
-                    score.f1.push_back(f1(engine.run(q).cuts));
-                    score.kError.push_back(suggestion.k - trueK);
-                    if (options.verbose && &variant == &autos.front())
-                        out << "     " << w << suggestion.rationale << '\n';
+                std::vector<int> labels = o.labels;
+                if (labels.size() != o.cuts.size() + 1) {
+                    labels.resize(o.cuts.size() + 1);
+                    for (size_t i = 0; i < labels.size(); ++i)
+                        labels[i] = int(i);
+                }
+                s.ari.push_back(adjustedRandIndex(o.cuts, labels, truth));
+                s.accuracy.push_back(frameAccuracy(o.cuts, labels, truth));
+                if (row.automaticK)
+                    s.kError.push_back(int(o.cuts.size()) + 1 - trueK);
+                if (options.verbose) {
+                    out << "     " << row.name << ":";
+                    for (int c : o.cuts)
+                        out << ' ' << c;
+                    out << " (true:";
+                    for (const GroundTruthCut& c : truth.cuts)
+                        out << ' ' << c.frame;
+                    out << ")\n";
                 }
             }
         }
-        table.print(out, dir.filename().string() + ": " + std::to_string(count) + " splices of " + std::to_string(minParts)
-                             + (maxParts > minParts ? "-" + std::to_string(maxParts) : std::string()) + " clips, F1 at 1 s");
+        char title[160];
+        std::snprintf(title, sizeof title, "%s: %d splices of %d-%d behaviours (%.0f s of motion, seed %d), mean over splices",
+                      catalogue.name.c_str(), options.count, minBehaviours, maxBehaviours, seconds, options.seed);
+        table.print(out, title, options.tolerances);
         all.merge(table);
     }
-    if (options.folders.size() > 1)
-        all.print(out, "all subjects");
+    if (options.catalogues.size() > 1)
+        all.print(out, "all data sets", options.tolerances);
     return ExitOk;
 }
 
@@ -332,25 +426,51 @@ CommandAction addEvaluateSplicesCommand(CLI::App& app)
 {
     auto options = std::make_shared<EvaluateSplicesOptions>();
     CLI::App* command = app.add_subcommand(
-        "evaluate-splices", "Score segmentations on seeded random splices of each subject's clips (known cuts at the junctions)");
-    command->add_option("folders", options->folders, "Subject folders, each one ASF and its AMC clips")->required();
+        "evaluate-splices",
+        "Score segmentations on seeded splices of single-behaviour clips (cuts where the behaviour changes)");
+    command->add_option("catalogues", options->catalogues, "Catalogues (CSV: clip,skeleton,behaviour,reason), one data set each")
+        ->required()
+        ->check(CLI::ExistingFile);
+    command->add_option("--root", options->root, "Folder the catalogues' clip paths are relative to")
+        ->capture_default_str()
+        ->check(CLI::ExistingDirectory);
     command->add_option("--seed", options->seed, "Random seed of the splices")->capture_default_str();
-    command->add_option("--count", options->count, "Splices per folder")->capture_default_str();
-    command->add_option("--clips-per-splice", options->clipsPerSplice, "Clips per splice: M, or A-B for a random count")
+    command->add_option("--count", options->count, "Splices per data set")->capture_default_str()->check(CLI::PositiveNumber);
+    command->add_option("--behaviours", options->behavioursPerSplice, "Behaviours per splice: M, or A-B for a random count")
         ->capture_default_str();
-    command->add_option("--max-frames", options->maxFrames, "Leave out clips longer than this many frames")->capture_default_str();
-    command->add_option("--fade", options->fadeSeconds, "Cross-fade at each junction, in seconds")->capture_default_str();
+    command->add_option("--recurrence", options->recurrence, "Chance that a run repeats an earlier behaviour")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    command->add_option("--merge-threshold", options->mergeThresholds,
+                        "Comma list of behaviour-label merge thresholds: a row of the default's labels for each")
+        ->delimiter(',')
+        ->expected(1)
+        ->take_all()
+        ->check(CLI::NonNegativeNumber);
+    command->add_option("--min-run", options->minRunSeconds, "Takes of one behaviour are glued to at least this many seconds")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option("--max-take", options->maxTakeSeconds, "A longer take gives a random excerpt this many seconds long")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option("--fade", options->fadeSeconds, "Cross-fade at each junction, in seconds")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    command->add_option("--tolerance", options->tolerances, "Comma list of F1 tolerances in seconds, one column each")
+        ->delimiter(',')
+        ->expected(1)
+        ->take_all()
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     // Lists, unlike segment's single --window and --sigma-seconds: one row group per value.
     command->add_option("--window", options->windowSeconds, "Comma list of feature windows in seconds, one row group each")
         ->delimiter(',')
         ->expected(1)
-        ->take_all()
-        ->capture_default_str();
+        ->take_all();
     command->add_option("--sigma-seconds", options->sigmaSeconds, "Comma list of the fixed-sigma rows' sigmas, in seconds")
         ->delimiter(',')
         ->expected(1)
-        ->take_all()
-        ->capture_default_str();
+        ->take_all();
     options->segmentation.addMinSegment(*command);
     command->add_option("--k-rule", options->kRule, "Rule of automatic K (default: penalised)")
         ->check(CLI::IsMember({"separation", "penalised"}));
@@ -360,14 +480,15 @@ CommandAction addEvaluateSplicesCommand(CLI::App& app)
         ->expected(1)
         ->take_all();
     command->add_option("--objective", options->objectives,
-                        "Comma list of DP objectives (ncut, null, excess, kkm): exact rows for each instead of the engine's")
+                        "Comma list of DP objectives (ncut, null, excess, kkm): extra exact rows for each")
         ->delimiter(',')
         ->expected(1)
         ->take_all()
         ->check(CLI::IsMember({"ncut", "null", "excess", "kkm"}));
     command->add_flag("--sweep", options->sweep, "Rows for a grid of automatic-K rules and thresholds");
-    command->add_flag("--no-baselines", options->noBaselines, "Skip the fixed-sigma rows");
-    command->add_flag("--no-auto", options->noAuto, "Skip the automatic rows");
+    command->add_flag("--unrefined", options->unrefined, "A row for the default without cut refinement");
+    command->add_flag("--no-baselines", options->noBaselines, "Skip the paper's method and Barbic et al.'s baselines");
+    command->add_flag("--no-auto", options->noAuto, "Skip the automatic-K rows");
     command->add_flag("--verbose", options->verbose, "Print every splice's cuts");
     return [options](std::ostream& out, std::ostream&) { return runEvaluateSplices(*options, out); };
 }

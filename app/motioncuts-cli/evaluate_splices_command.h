@@ -14,25 +14,31 @@ class App;
 
 namespace motioncuts::cli {
 
-/// `evaluate-splices DIR...`: segmentation quality on seeded random splices of each subject
-/// folder's clips, whose junctions are known cuts.
+/// `evaluate-splices CATALOGUE.csv...`: segmentation quality on seeded splices of clips that
+/// each hold one behaviour (a catalogue per data set), whose behaviour changes are known cuts.
 struct EvaluateSplicesOptions {
-    std::vector<std::string> folders;  ///< one subject each: an ASF and its AMC clips
+    std::vector<std::string> catalogues; ///< clip,skeleton,behaviour,reason lists, one data set each
+    std::string root = ".";            ///< folder the catalogues' paths are relative to
     int seed = 1;
-    int count = 10;                    ///< splices per folder
-    std::string clipsPerSplice = "4";  ///< M, or A-B for a random count in [A, B]
-    int maxFrames = 1000;              ///< longer clips are left out
+    int count = 20;                    ///< splices per data set
+    std::string behavioursPerSplice = "3-6"; ///< M, or A-B for a random count in [A, B]
+    double recurrence = 0.3;           ///< chance a run repeats an earlier behaviour (labels must group them)
+    std::vector<double> mergeThresholds; ///< extra rows: the default's labels at these merge thresholds
+    double minRunSeconds;              ///< takes of one behaviour glued to at least this (BehaviourSpliceOptions' default)
+    double maxTakeSeconds;             ///< a longer take gives a random excerpt this long
     double fadeSeconds;                ///< cross-fade at each junction (SpliceOptions' default)
+    std::vector<double> tolerances = {0.5, 1.0, 2.0}; ///< F1 columns, seconds
     std::vector<double> windowSeconds; ///< one row group per window (default: the engine's)
-    std::vector<double> sigmaSeconds = {5.0, 15.0}; ///< the fixed-sigma rows
+    std::vector<double> sigmaSeconds;  ///< the fixed-sigma rows (default: the engine's sigma)
     SegmentationOptions segmentation;  ///< the minimum segment only
     std::string kRule;                 ///< separation or penalised; empty: SuggestionOptions' default
     double kThreshold;                 ///< SuggestionOptions' default
     std::vector<double> autoSigmas;    ///< candidate sigmas of automatic sigma; empty: the default list
-    std::vector<std::string> objectives; ///< exact rows per DP objective instead of the engine's
+    std::vector<std::string> objectives; ///< extra exact rows per DP objective
     bool sweep = false;                ///< a grid of automatic-K rules and thresholds
-    bool noBaselines = false;
+    bool noBaselines = false;          ///< skip the paper's method and Barbič's baselines
     bool noAuto = false;
+    bool unrefined = false;            ///< add the default without cut refinement
     bool verbose = false;
 
     EvaluateSplicesOptions();

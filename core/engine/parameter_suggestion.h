@@ -31,16 +31,17 @@ enum class KRule {
     Penalised,
 };
 
-/// The knobs of suggestParameters(); the defaults are the configuration chosen on splices
-/// of CMU subjects 02, 10, 16, 64 and 124 (motioncuts-cli evaluate-splices).
+/// The knobs of suggestParameters(); the defaults were chosen on splices of single-behaviour
+/// clips (motioncuts-cli evaluate-splices on tests/benchmarks/splices, Bandai and CMU 02).
 struct SuggestionOptions {
     KRule kRule = KRule::Penalised;
     /// Separation: pooled SDs; Penalised: price per extra segment (dimensionless). 0.05 had the
-    /// best mean F1 on 200 splices (window 2 s); Separation at any threshold was worse.
+    /// best mean F1 on the splices (0.03-0.12 tried); Separation at any threshold was worse.
     double kThreshold = 0.05;
     /// Candidate sigmas, seconds. One candidate: sigma is fixed to it. Several: the one whose
-    /// segmentation is most stable when sigma moves to a neighbouring candidate.
-    std::vector<double> sigmaSeconds = {2.0, 3.0, 5.0, 8.0, 12.0};
+    /// segmentation is most stable when sigma moves to a neighbouring candidate (on the
+    /// splices these did as well as the best fixed sigma; 2-12 s did worse).
+    std::vector<double> sigmaSeconds = {5.0, 10.0, 20.0};
     int maxK = 20;            ///< largest K searched
 };
 

@@ -21,7 +21,7 @@ std::vector<CutSegment> toCutSegments(const SegmentationResult& result, int firs
         if (s < names.size())
             label = names[s];
         else
-            label = "segment" + std::to_string(s < result.labels.size() ? result.labels[s] : int(s));
+            label = "behaviour" + std::to_string(s < result.labels.size() ? result.labels[s] : int(s));
         segments.push_back({start, end, label});
         start = end + 1;
     }

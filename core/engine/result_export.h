@@ -10,7 +10,7 @@
 namespace motioncuts {
 
 /// The result's segments as inclusive source-frame ranges over [firstFrame, lastFrame];
-/// each is labelled "segment<label>" (the cluster label) when `names` is empty, else
+/// each is labelled "behaviour<label>" (segments of one behaviour share it) when `names` is empty, else
 /// names[segment index].
 std::vector<CutSegment> toCutSegments(const SegmentationResult& result, int firstFrame, int lastFrame,
                                       const std::vector<std::string>& names = {});

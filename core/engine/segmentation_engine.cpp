@@ -6,6 +6,7 @@
 #include "core/features/feature_extractor.h"
 #include "core/graph/frame_similarity.h"
 #include "core/graph/motion_similarity_graph.h"
+#include "core/segment/behaviour_labels.h"
 #include "core/segment/exact_ncut.h"
 #include "core/segment/gmm_segmenter.h"
 #include "core/segment/ncut_value.h"
@@ -30,10 +31,8 @@ namespace {
 /// Entries of t = exp(-|i-j|/sigma) below this are dropped from W (see MotionSimilarityGraph).
 constexpr double kTemporalTolerance = kGraphTemporalTolerance;
 /// Features of the graph that re-places the windowed set's cuts: Barbic et al.'s per-frame
-/// joint rotations. On 120 seeded CMU splices (evaluate-splices --seed 2 --count 20, K = truth,
-/// subjects 02/10/16/64/118/124) mean F1 40.4 -> 52.2 at sigma 5 s (34.4 -> 45.1 at 15 s);
-/// per-frame joint angles with velocities gave 41.9, a 0.25 s window 43.1. Each cut may move
-/// by one feature window (radius 1 s gave 47.8, 3 s 50.9).
+/// joint rotations (per-frame joint angles with velocities placed cuts worse). Each cut may
+/// move by one feature window. See SegmentationParams::refineCuts for what it costs and buys.
 constexpr FeatureSet kRefinementFeatures = FeatureSet::Quaternions;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -220,6 +219,13 @@ void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatr
         const int radius = std::max(1, int(std::lround(params.featureWindowSeconds * features.fps)));
         segmentation.cuts = refineCuts(*fineW, segmentation.cuts, radius, minSegmentFrames, subRange(progress, 0.6, 1.0));
         segmentation.ncutValue = kNaN; // of the refined cuts on W, below
+    }
+    if (isNcutMethod(params.method)) {
+        // The solvers number the segments (or, spectral, their embedding's clusters); a label
+        // should instead name a behaviour wherever it recurs.
+        BehaviourLabelParams labelParams;
+        labelParams.behaviours = params.behaviours;
+        segmentation.labels = behaviourLabels(features.values, segmentation.cuts, labelParams);
     }
     if (!std::isfinite(segmentation.ncutValue))
         segmentation.ncutValue = contiguousNcutValue(W, segmentation.cuts);

@@ -17,4 +17,12 @@ namespace motioncuts {
 double frameAccuracy(const std::vector<int>& reportedCuts, const std::vector<int>& reportedLabels,
                      const GroundTruth& truth);
 
+/// Adjusted Rand index (Hubert & Arabie 1985) between each ground-truth frame's reported
+/// label and its truth behaviour, over the same frames and inputs as frameAccuracy(): 1 for
+/// the same grouping (whatever the label numbers), about 0 for chance, negative below. It
+/// rewards giving every walk the same label, which per-segment labels never do. NaN without
+/// frames. Throws as frameAccuracy() does.
+double adjustedRandIndex(const std::vector<int>& reportedCuts, const std::vector<int>& reportedLabels,
+                         const GroundTruth& truth);
+
 } // namespace motioncuts

@@ -269,6 +269,27 @@ TEST_F(CliTest, EvaluatePrintsEveryMethodSideBySide)
     EXPECT_CONTAINS(r.out, "K = ground truth's segment count");
 }
 
+TEST_F(CliTest, EvaluateSplicesPrintsTheSideBySideTablePerDataSet)
+{
+    MOTIONCUTS_REQUIRE_SHARED(test::sharedFile("bandai/dataset-2"));
+    const std::filesystem::path splices = test::testDataDir().parent_path() / "benchmarks/splices";
+    const CliRun r = run("evaluate-splices --count 2 --seed 3 --root " + quoted(test::sharedDataDir()) + " "
+                         + quoted(splices / "bandai.csv") + " " + quoted(splices / "cmu.csv"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_CONTAINS(r.out, "== bandai: 90 clips of 10 behaviours");
+    EXPECT_CONTAINS(r.out, "== cmu: 10 clips of 7 behaviours");
+    EXPECT_CONTAINS(r.out, "-- all data sets");
+    for (const char* row : {"default, sigma 10 s, K=truth", "default, auto sigma and K", "paper features, spectral (paper)",
+                            "paper features, exact", "PCA (Barbic et al.), own K", "PPCA (Barbic et al.), own K",
+                            "GMM (Barbic et al.), K=truth", "K - true K, default, auto sigma and K:"})
+        EXPECT_CONTAINS(r.out, row);
+    EXPECT_CONTAINS(r.out, "F1@0.5s  F1@1s");
+    // The same seed gives the same table.
+    EXPECT_EQ(run("evaluate-splices --count 2 --seed 3 --root " + quoted(test::sharedDataDir()) + " "
+                  + quoted(splices / "bandai.csv") + " " + quoted(splices / "cmu.csv")).out,
+              r.out);
+}
+
 TEST_F(CliTest, EvaluateTakesTheCutListsSegmentWritesAsGroundTruth)
 {
     // "Compare my hand-edited cuts with the automatic ones": segment once, edit a label so it
@@ -277,7 +298,7 @@ TEST_F(CliTest, EvaluateTakesTheCutListsSegmentWritesAsGroundTruth)
     ASSERT_EQ(run("segment " + demo + " -k 6 -o " + quoted(m_dir / "mine.json")).exitCode, 0);
     ASSERT_EQ(run("segment " + demo + " -k 6 -o " + quoted(m_dir / "mine.csv")).exitCode, 0);
     std::string csv = readBytes(m_dir / "mine.csv");
-    const size_t firstLabel = csv.find(",segment");
+    const size_t firstLabel = csv.find(",behaviour");
     ASSERT_NE(firstLabel, std::string::npos) << csv;
     csv.replace(firstLabel + 1, csv.find('\n', firstLabel) - firstLabel - 1, "\"walk, then \"\"jump\"\"\"");
     std::ofstream(m_dir / "mine.csv", std::ios::binary | std::ios::trunc) << csv;
@@ -475,7 +496,9 @@ TEST_F(CliTest, EveryOptionTheOldParserAcceptedIsStillDeclared)
         {"segment", {"sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "asf", "out", "min-segment",
                      "window", "export-graph", "auto", "auto-sigma", "auto-k", "no-refine", "force"}},
         {"evaluate", {"gt", "trial", "asf", "fps", "working-fps", "sigma", "k", "min-segment", "window", "sweep-sigma", "no-auto"}},
-        {"evaluate-splices", {"seed", "count", "clips-per-splice", "max-frames", "fade", "window", "min-segment", "sigma-seconds",
+        // evaluate-splices' random splices of whole clips became splices of single-behaviour
+        // runs: --clips-per-splice is --behaviours, --max-frames is --max-take (seconds).
+        {"evaluate-splices", {"seed", "count", "behaviours", "max-take", "fade", "window", "min-segment", "sigma-seconds",
                               "k-rule", "k-threshold", "auto-sigmas", "objective", "sweep", "no-baselines", "no-auto", "verbose"}},
         {"batch", {"out", "jobs", "shard", "sigma", "sigma-seconds", "k", "method", "features", "fps", "working-fps", "min-segment",
                    "window", "asf", "auto", "auto-sigma", "auto-k", "no-refine"}},
@@ -551,8 +574,11 @@ TEST_F(CliTest, UsageErrorsExitWithTwoAndExplainOnStderr)
         EXPECT_FALSE(r.err.empty()) << bad;
     }
     EXPECT_EQ(run("batch " + quoted(m_dir) + " -o " + quoted(m_dir / "out") + " --shard 2/2").exitCode, 2);
-    EXPECT_EQ(run("evaluate-splices --objective ncut,bogus " + quoted(m_dir)).exitCode, 2);
-    EXPECT_EQ(run("evaluate-splices --window 1,x " + quoted(m_dir)).exitCode, 2);
+    const std::string catalogue = quoted(test::testDataDir().parent_path() / "benchmarks/splices/bandai.csv");
+    EXPECT_EQ(run("evaluate-splices --objective ncut,bogus " + catalogue).exitCode, 2);
+    EXPECT_EQ(run("evaluate-splices --window 1,x " + catalogue).exitCode, 2);
+    EXPECT_EQ(run("evaluate-splices --recurrence 2 " + catalogue).exitCode, 2);
+    EXPECT_EQ(run("evaluate-splices " + quoted(m_dir)).exitCode, 2); // a folder is not a catalogue
 }
 
 // ---- shell-friendly output --------------------------------------------------------------

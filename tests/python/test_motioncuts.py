@@ -172,7 +172,7 @@ def _run_cli(cli, clip_path, out_dir, *extra):
 
 @pytest.fixture(scope="module")
 def cli_86_01(cli, cmu_86_01, tmp_path_factory):
-    return _run_cli(cli, cmu_86_01, tmp_path_factory.mktemp("cli"))
+    return _run_cli(cli, cmu_86_01, tmp_path_factory.mktemp("cli"), "--sigma-seconds", "5")
 
 
 def test_segment_86_01_equals_the_cli(clip_86_01, cli_86_01, tmp_path):
@@ -201,9 +201,11 @@ def test_segment_86_01_equals_the_cli(clip_86_01, cli_86_01, tmp_path):
 def test_sigma_frames_is_sigma_seconds_at_the_working_rate(clip_86_01):
     by_seconds = motioncuts.segment(clip_86_01, sigma_seconds=5.0, k=7)
     by_frames = motioncuts.segment(clip_86_01, sigma_frames=150.0, k=7)
-    default = motioncuts.segment(clip_86_01)
-    assert by_seconds.cuts == by_frames.cuts == default.cuts
+    assert by_seconds.cuts == by_frames.cuts
     assert by_seconds.ncut == by_frames.ncut
+    # The default sigma is 10 s (chosen on splices; evaluate-splices).
+    default = motioncuts.segment(clip_86_01)
+    assert default.sigma_seconds == 10.0 and default.cuts == motioncuts.segment(clip_86_01, sigma_seconds=10.0, k=7).cuts
 
 
 def test_other_methods_and_automatic_parameters(demo_path):

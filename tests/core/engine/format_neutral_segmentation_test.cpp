@@ -20,23 +20,24 @@ namespace {
 
 struct Pinned {
     std::string clip; ///< under the shared data folder, or "demo"
-    double sigma;     ///< 0: the default
+    double sigma;     ///< working frames
     int k;
     std::vector<int> cuts;
     double ncut;
 };
 
-/// `motioncuts-cli segment` defaults (windowed features, exact Ncut, refined, 30 fps working
-/// rate). The neutral model reproduced the Acclaim-shaped model's (329cbb9) cuts and Ncut bit
+/// The `motioncuts-cli segment` defaults of the time (windowed features over 2 s, exact Ncut,
+/// refined, sigma 150 frames at the 30 fps working rate; the defaults since chosen on the
+/// behaviour splices are a 1 s window and sigma 10 s). The neutral model reproduced the Acclaim-shaped model's (329cbb9) cuts and Ncut bit
 /// for bit (120c1d0: 86_01 Ncut 3.187872163508556 with these cuts but the last at 4113).
 /// Since then the features are the joints' rotations (matrices in the windowed set,
 /// quaternions in the refinement), not the file's Euler channels: 86_01's last cut moved one
 /// working frame, 86_09 at K 7 two cuts by 2 frames; the F1 of every trial is unchanged.
 const Pinned kPinned[] = {
-    {"cmu/86/86_01.amc", 0, 7, {565, 1145, 1957, 2505, 3293, 4109}, 3.149062929532335},
-    {"cmu/86/86_09.amc", 0, 7, {677, 1349, 2133, 2929, 3637, 4201}, 3.2846391090994995},
+    {"cmu/86/86_01.amc", 150, 7, {565, 1145, 1957, 2505, 3293, 4109}, 3.149062929532335},
+    {"cmu/86/86_09.amc", 150, 7, {677, 1349, 2133, 2929, 3637, 4201}, 3.2846391090994995},
     {"cmu/86/86_09.amc", 450, 5, {1049, 2133, 2933, 3669}, 2.9036699284862184},
-    {"demo", 0, 6, {773, 1553, 2297, 3061, 3553}, 2.4702745360995952},
+    {"demo", 150, 6, {773, 1553, 2297, 3061, 3553}, 2.4702745360995952},
 };
 
 std::shared_ptr<const Clip> open(const std::string& name)
@@ -49,8 +50,8 @@ std::shared_ptr<const Clip> open(const std::string& name)
 SegmentationParams paramsFor(double sigma, int k)
 {
     SegmentationParams params;
-    if (sigma > 0)
-        params.sigmaFrames = sigma;
+    params.sigmaFrames = sigma;
+    params.featureWindowSeconds = 2.0;
     params.k = k;
     return params;
 }
@@ -81,7 +82,8 @@ TEST(FormatNeutralSegmentation, ABvhExportSegmentsLikeItsSource)
     ASSERT_EQ(bvh->motion.frameCount(), amc->motion.frameCount());
     EXPECT_DOUBLE_EQ(bvh->skeleton.metresPerUnit, 1.0); // written in metres, guessed back
 
-    const SegmentationParams params = paramsFor(0, 7);
+    SegmentationParams params; // today's defaults
+    params.k = 7;
     const SegmentationResult fromAmc = SegmentationEngine(amc).run(params);
     const SegmentationResult fromBvh = SegmentationEngine(bvh).run(params);
     ASSERT_EQ(fromBvh.cuts.size(), fromAmc.cuts.size());

@@ -8,6 +8,7 @@
 #include "core/graph/frame_similarity.h"
 #include "core/graph/motion_similarity_graph.h"
 #include "core/io/clip_loader.h"
+#include "core/segment/behaviour_labels.h"
 #include "core/segment/exact_ncut.h"
 #include "tests/support/shared_data.h"
 
@@ -444,7 +445,8 @@ TEST(SegmentationEngine, EqualsDirectCoreCalls)
     ASSERT_EQ(r.cuts.size(), direct.cuts.size());
     for (size_t c = 0; c < direct.cuts.size(); ++c)
         EXPECT_EQ(r.cuts[c], clip->motion.frameNumber(features.sourceRows[size_t(direct.cuts[c])]));
-    EXPECT_EQ(r.labels, direct.labels);
+    // Labels name behaviours, not segments: the segments grouped on the same features.
+    EXPECT_EQ(r.labels, behaviourLabels(features.values, direct.cuts));
     EXPECT_DOUBLE_EQ(r.ncutValue, direct.ncutValue);
 }
 
@@ -585,11 +587,11 @@ TEST(SegmentationEngine, AnHourAt30FpsWithSmallSigmaFitsAndRuns)
     expectWellFormed(r, *clip, "an hour at 30 fps");
     EXPECT_EQ(r.cuts.size(), 3u);
 
-    // The same hour with automatic sigma (candidates up to 12 s, a band of 3316) is refused.
+    // The same hour with automatic sigma (candidates up to 20 s, a band of 5527) is refused.
     SegmentationParams automatic = params;
     automatic.autoSigma = true;
     EXPECT_GT(estimateSegmentationMemory(*clip, automatic).totalBytes(), automatic.memoryBudgetBytes);
-    EXPECT_NE(refusal(engine, automatic).find("band of 3316"), std::string::npos);
+    EXPECT_NE(refusal(engine, automatic).find("band of 5527"), std::string::npos);
 }
 
 TEST(SegmentationEngine, MemoryBudgetIsAParameter)

@@ -55,3 +55,47 @@ TEST(FrameAccuracy, EmptyTruthIsNaNAndBadInputThrows)
 
 } // namespace
 } // namespace motioncuts
+
+namespace motioncuts {
+namespace {
+
+GroundTruth walkJumpWalk()
+{
+    GroundTruth t;
+    t.frameCount = 300;
+    t.segments = {{1, 100, "walk"}, {101, 200, "jump"}, {201, 300, "walk"}};
+    t.cuts = {{101, 101, 101}, {201, 201, 201}};
+    return t;
+}
+
+TEST(AdjustedRandIndex, OneForTheSameGroupingWhateverTheNumbers)
+{
+    const GroundTruth t = walkJumpWalk();
+    EXPECT_DOUBLE_EQ(adjustedRandIndex({101, 201}, {4, 2, 4}, t), 1.0);
+    // Per-segment labels split the walks: agreement, but not full.
+    const double split = adjustedRandIndex({101, 201}, {0, 1, 2}, t);
+    EXPECT_GT(split, 0.3);
+    EXPECT_LT(split, 0.9);
+    // One label for everything knows nothing: 0.
+    EXPECT_NEAR(adjustedRandIndex({}, {0}, t), 0.0, 1e-12);
+}
+
+TEST(AdjustedRandIndex, MatchesAHandComputedTable)
+{
+    // Reported thirds of 100 frames against truth halves a = 1-150, b = 151-300: the
+    // contingency table is [[100, 0], [50, 50], [0, 100]].
+    GroundTruth t;
+    t.frameCount = 300;
+    t.segments = {{1, 150, "a"}, {151, 300, "b"}};
+    t.cuts = {{151, 151, 151}};
+    auto c2 = [](double x) { return x * (x - 1) / 2; };
+    const double index = c2(100) + c2(50) + c2(50) + c2(100);
+    const double rows = 3 * c2(100), cols = 2 * c2(150);
+    const double expected = rows * cols / c2(300);
+    const double ari = (index - expected) / (0.5 * (rows + cols) - expected);
+    EXPECT_NEAR(adjustedRandIndex({101, 201}, {0, 1, 2}, t), ari, 1e-12);
+    EXPECT_THROW(adjustedRandIndex({101}, {0}, t), std::invalid_argument);
+}
+
+} // namespace
+} // namespace motioncuts

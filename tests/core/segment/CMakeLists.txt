@@ -6,3 +6,4 @@ motioncuts_add_test(ncut_value_test SOURCES ncut_value_test.cpp LIBS motioncuts:
 motioncuts_add_test(contiguous_segments_test SOURCES contiguous_segments_test.cpp LIBS motioncuts::core_segment)
 motioncuts_add_test(exact_ncut_test SOURCES exact_ncut_test.cpp LIBS motioncuts::core_segment)
 motioncuts_add_test(spectral_ncut_test SOURCES spectral_ncut_test.cpp LIBS motioncuts::core_segment)
+motioncuts_add_test(behaviour_labels_test SOURCES behaviour_labels_test.cpp LIBS motioncuts::core_segment)

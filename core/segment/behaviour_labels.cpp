@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+#include "core/segment/behaviour_labels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace motioncuts {
+
+std::vector<int> behaviourLabels(const Eigen::MatrixXd& X, const std::vector<int>& cuts, const BehaviourLabelParams& params)
+{
+    const int n = int(X.rows());
+    const int segments = int(cuts.size()) + 1;
+    for (size_t c = 0; c < cuts.size(); ++c)
+        if (cuts[c] <= (c ? cuts[c - 1] : 0) || cuts[c] >= n)
+            throw std::invalid_argument("behaviourLabels: cut " + std::to_string(cuts[c]) + " is not inside " + std::to_string(n)
+                                        + " frames after the previous cut");
+    if (params.behaviours < 0 || params.framesPerSegment < 1 || !(params.mergeThreshold >= 0.0))
+        throw std::invalid_argument("behaviourLabels: behaviours >= 0, framesPerSegment >= 1 and mergeThreshold >= 0");
+    if (segments == 1)
+        return {0};
+
+    // Evenly spaced sample rows of every segment.
+    std::vector<std::vector<int>> rows(static_cast<size_t>(segments));
+    for (int s = 0; s < segments; ++s) {
+        const int first = s ? cuts[size_t(s - 1)] : 0, end = s < segments - 1 ? cuts[size_t(s)] : n;
+        const int count = std::min(end - first, params.framesPerSegment);
+        for (int i = 0; i < count; ++i)
+            rows[size_t(s)].push_back(first + int((long long)(end - first) * i / count));
+    }
+    std::vector<int> all;
+    for (const auto& r : rows)
+        all.insert(all.end(), r.begin(), r.end());
+    const int m = int(all.size());
+    Eigen::MatrixXd S(m, X.cols());
+    for (int i = 0; i < m; ++i)
+        S.row(i) = X.row(all[size_t(i)]);
+    const Eigen::VectorXd norms = S.rowwise().squaredNorm();
+    Eigen::MatrixXd D2 = (norms.replicate(1, m) + norms.transpose().replicate(m, 1) - 2.0 * S * S.transpose()).cwiseMax(0.0);
+    std::vector<double> upper;
+    upper.reserve(size_t(m) * size_t(m - 1) / 2);
+    for (int i = 0; i < m; ++i)
+        for (int j = i + 1; j < m; ++j)
+            upper.push_back(D2(i, j));
+    std::nth_element(upper.begin(), upper.begin() + std::ptrdiff_t(upper.size() / 2), upper.end());
+    const double h2 = std::max(upper[upper.size() / 2], 1e-12);
+    const Eigen::MatrixXd K = (-D2 / (2.0 * h2)).array().exp().matrix();
+
+    // Mean kernel value between the samples of two segments; MMD^2 = kss + ktt - 2 kst.
+    std::vector<int> start(size_t(segments) + 1, 0);
+    for (int s = 0; s < segments; ++s)
+        start[size_t(s) + 1] = start[size_t(s)] + int(rows[size_t(s)].size());
+    Eigen::MatrixXd meanK(segments, segments);
+    for (int a = 0; a < segments; ++a)
+        for (int b = a; b < segments; ++b) {
+            const int ra = start[size_t(a)], na = start[size_t(a) + 1] - ra;
+            const int rb = start[size_t(b)], nb = start[size_t(b) + 1] - rb;
+            meanK(a, b) = meanK(b, a) = K.block(ra, rb, na, nb).mean();
+        }
+    Eigen::MatrixXd distance(segments, segments);
+    for (int a = 0; a < segments; ++a)
+        for (int b = 0; b < segments; ++b)
+            distance(a, b) = std::max(0.0, meanK(a, a) + meanK(b, b) - 2.0 * meanK(a, b));
+
+    // Average linkage (UPGMA) over groups of segments.
+    std::vector<std::vector<int>> groups(static_cast<size_t>(segments));
+    for (int s = 0; s < segments; ++s)
+        groups[size_t(s)] = {s};
+    auto linkage = [&](const std::vector<int>& a, const std::vector<int>& b) {
+        double sum = 0.0;
+        for (int i : a)
+            for (int j : b)
+                sum += distance(i, j);
+        return sum / double(a.size() * b.size());
+    };
+    while (groups.size() > 1) {
+        if (params.behaviours > 0 && int(groups.size()) <= params.behaviours)
+            break;
+        double best = std::numeric_limits<double>::infinity();
+        size_t bi = 0, bj = 1;
+        for (size_t i = 0; i < groups.size(); ++i)
+            for (size_t j = i + 1; j < groups.size(); ++j)
+                if (const double d = linkage(groups[i], groups[j]); d < best) {
+                    best = d;
+                    bi = i;
+                    bj = j;
+                }
+        if (params.behaviours == 0 && best > params.mergeThreshold)
+            break;
+        groups[bi].insert(groups[bi].end(), groups[bj].begin(), groups[bj].end());
+        groups.erase(groups.begin() + std::ptrdiff_t(bj));
+    }
+
+    std::vector<int> group(size_t(segments), 0);
+    for (size_t g = 0; g < groups.size(); ++g)
+        for (int s : groups[g])
+            group[size_t(s)] = int(g);
+    // Renumber in order of first appearance.
+    std::vector<int> renumber(groups.size(), -1);
+    std::vector<int> labels(static_cast<size_t>(segments));
+    int next = 0;
+    for (int s = 0; s < segments; ++s) {
+        int& r = renumber[size_t(group[size_t(s)])];
+        if (r < 0)
+            r = next++;
+        labels[size_t(s)] = r;
+    }
+    return labels;
+}
+
+} // namespace motioncuts
