@@ -91,6 +91,14 @@ void SegmentationOptions::addRefine(CLI::App& command)
     command.add_flag("--no-refine", noRefine, "Keep the windowed graph's cuts instead of re-placing them on per-frame features");
 }
 
+void SegmentationOptions::addBehaviours(CLI::App& command)
+{
+    command.add_option("--behaviours", behaviours,
+                       "Number of behaviour labels the segments are grouped into (0: chosen from the data)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+}
+
 void SegmentationOptions::addAll(CLI::App& command)
 {
     addSigma(command);
@@ -102,6 +110,7 @@ void SegmentationOptions::addAll(CLI::App& command)
     addMinSegment(command);
     addAutomatic(command);
     addRefine(command);
+    addBehaviours(command);
 }
 
 std::optional<double> SegmentationOptions::givenSigmaFrames() const
@@ -142,6 +151,9 @@ SegmentationParams SegmentationOptions::params() const
         p.featureSet = *f;
     }
     p.refineCuts = !noRefine;
+    if (behaviours < 0)
+        throw UsageError{"--behaviours must be >= 0"};
+    p.behaviours = behaviours;
     p.autoSigma = automatic || autoSigma;
     p.autoK = automatic || autoK;
     return p;

@@ -14,7 +14,7 @@ namespace motioncuts::cli {
 
 /// The segmentation options shared by segment, batch, bench and evaluate: each is declared
 /// once here and a command adds the groups it uses. Defaults are SegmentationParams' (the best
-/// measured configuration: exact Ncut on windowed joint-angle features, sigma 150 at 30 fps).
+/// measured configuration: exact Ncut on windowed joint-angle features, sigma 10 s at 30 fps).
 struct SegmentationOptions {
     std::optional<double> sigmaFrames;  ///< --sigma, in working frames
     std::optional<double> sigmaSeconds; ///< --sigma-seconds; wins over --sigma
@@ -25,6 +25,7 @@ struct SegmentationOptions {
     std::string method;   ///< empty: SegmentationParams' default
     std::string features; ///< empty: SegmentationParams' default
     bool noRefine = false;
+    int behaviours = SegmentationParams{}.behaviours; ///< --behaviours; 0: chosen from the data
     bool automatic = false; ///< --auto: both sigma and K from the data
     bool autoSigma = false;
     bool autoK = false;
@@ -38,6 +39,7 @@ struct SegmentationOptions {
     void addFeatures(CLI::App& command);  ///< --features
     void addAutomatic(CLI::App& command); ///< --auto, --auto-sigma, --auto-k
     void addRefine(CLI::App& command);    ///< --no-refine
+    void addBehaviours(CLI::App& command); ///< --behaviours
     void addAll(CLI::App& command);       ///< every group above
 
     /// The sigma in working frames that was given (--sigma-seconds over --sigma), if any.

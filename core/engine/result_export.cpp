@@ -36,6 +36,11 @@ JsonMetadata describeResult(const SegmentationResult& result, const std::string&
     for (size_t i = 0; i < result.cuts.size(); ++i)
         cuts += (i ? "," : "") + std::to_string(result.cuts[i]);
     cuts += "]";
+    // Behaviour id of each segment (segments that share one are the same behaviour).
+    std::string labels = "[";
+    for (size_t i = 0; i < result.labels.size(); ++i)
+        labels += (i ? "," : "") + std::to_string(result.labels[i]);
+    labels += "]";
     return {
         {"clip", jsonQuoted(clipPath)},
         {"source_fps", number(sourceFps)},
@@ -50,6 +55,8 @@ JsonMetadata describeResult(const SegmentationResult& result, const std::string&
         {"min_segment_seconds", number(p.minSegmentSeconds)},
         {"feature_window_seconds", number(p.featureWindowSeconds)},
         {"refine_cuts", p.refineCuts ? "true" : "false"},
+        {"behaviours_requested", std::to_string(p.behaviours)},
+        {"labels", labels},
         {"ncut", number(result.ncutValue)},
         {"status", jsonQuoted(statusName(result.status))},
         {"cuts", cuts},
