@@ -7,12 +7,12 @@
 #include "ui/add_cut_command.h"
 #include "ui/clip_load_worker.h"
 #include "ui/cut_document.h"
+#include "ui/cut_drag_controller.h"
 #include "ui/error_dialog.h"
 #include "ui/export_dialog.h"
 #include "ui/ground_truth_panel.h"
 #include "ui/merge_segments_command.h"
 #include "ui/metatypes.h"
-#include "ui/move_cut_command.h"
 #include "ui/msg_heatmap.h"
 #include "ui/parameter_panel.h"
 #include "ui/playback_controller.h"
@@ -128,6 +128,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     m_loader = new ClipLoadWorker(this);
     m_document = new CutDocument(this);
     m_undo = new QUndoStack(this);
+    m_drags = new CutDragController(m_document, m_undo, this);
     m_playback = new PlaybackController(this);
     m_exporter = new SegmentExporter(this);
 
@@ -496,21 +497,13 @@ void MainWindow::connectParts()
     connect(m_deleteCutAction, &QAction::triggered, this, &MainWindow::deleteCurrentCut);
     connect(m_mergeAction, &QAction::triggered, this, &MainWindow::mergeSelected);
     connect(m_renameAction, &QAction::triggered, this, &MainWindow::renameCurrent);
-    for (QObject* source : {static_cast<QObject*>(m_plot), static_cast<QObject*>(m_timeline)}) {
-        if (auto* plot = qobject_cast<SimilarityPlot*>(source)) {
-            connect(plot, &SimilarityPlot::cutDragStarted, this, &MainWindow::beginCutDrag);
-            connect(plot, &SimilarityPlot::cutDragMoved, this, &MainWindow::dragCut);
-            connect(plot, &SimilarityPlot::cutDragFinished, this, &MainWindow::finishCutDrag);
-            connect(plot, &SimilarityPlot::cutClicked, this, [this](int cut) { m_playback->seek(m_document->cuts()[size_t(cut)]); });
-            connect(plot, &SimilarityPlot::seekRequested, m_playback, &PlaybackController::seek);
-        } else if (auto* timeline = qobject_cast<TimelineWidget*>(source)) {
-            connect(timeline, &TimelineWidget::cutDragStarted, this, &MainWindow::beginCutDrag);
-            connect(timeline, &TimelineWidget::cutDragMoved, this, &MainWindow::dragCut);
-            connect(timeline, &TimelineWidget::cutDragFinished, this, &MainWindow::finishCutDrag);
-            connect(timeline, &TimelineWidget::cutClicked, this, [this](int cut) { m_playback->seek(m_document->cuts()[size_t(cut)]); });
-            connect(timeline, &TimelineWidget::seekRequested, m_playback, &PlaybackController::seek);
-        }
-    }
+    m_drags->attach(m_plot);
+    m_drags->attach(m_timeline);
+    auto seekToCut = [this](int cut) { m_playback->seek(m_document->cuts()[size_t(cut)]); };
+    connect(m_plot, &SimilarityPlot::cutClicked, this, seekToCut);
+    connect(m_timeline, &TimelineWidget::cutClicked, this, seekToCut);
+    connect(m_plot, &SimilarityPlot::seekRequested, m_playback, &PlaybackController::seek);
+    connect(m_timeline, &TimelineWidget::seekRequested, m_playback, &PlaybackController::seek);
     connect(m_heatmap, &MsgHeatmap::seekRequested, m_playback, &PlaybackController::seek);
     connect(m_heatmap, &MsgHeatmap::hovered, this, [this](int i, int j, double value) {
         statusBar()->showMessage(tr("W(frame %1, frame %2) = %3").arg(i).arg(j).arg(value, 0, 'g', 4), 3000);
@@ -1134,34 +1127,6 @@ void MainWindow::renameCurrent()
     const QModelIndex index = m_segmentModel->index(currentSegment(), SegmentListModel::LabelColumn);
     table->setCurrentIndex(index);
     table->edit(index);
-}
-
-void MainWindow::beginCutDrag(int cutIndex)
-{
-    if (cutIndex < 0 || cutIndex >= int(m_document->cuts().size()))
-        return;
-    m_dragCut = cutIndex;
-    m_dragOrigin = m_document->cuts()[size_t(cutIndex)];
-}
-
-void MainWindow::dragCut(int cutIndex, int frame)
-{
-    if (cutIndex != m_dragCut)
-        beginCutDrag(cutIndex);
-    // Live feedback without undo entries; the whole drag becomes one command at the end.
-    m_document->moveCut(cutIndex, frame);
-}
-
-void MainWindow::finishCutDrag(int cutIndex, int oldFrame, int newFrame)
-{
-    if (cutIndex < 0 || cutIndex >= int(m_document->cuts().size()))
-        return;
-    const int origin = cutIndex == m_dragCut ? m_dragOrigin : oldFrame;
-    m_dragCut = -1;
-    m_document->moveCut(cutIndex, origin);
-    const int target = m_document->clampCut(cutIndex, newFrame);
-    if (target != origin)
-        m_undo->push(new MoveCutCommand(m_document, cutIndex, origin, target));
 }
 
 void MainWindow::updateActions()

@@ -25,6 +25,7 @@ namespace motioncuts {
 struct Clip;
 class ClipLoadWorker;
 class CutDocument;
+class CutDragController;
 class GroundTruthPanel;
 class MsgHeatmap;
 class ParameterPanel;
@@ -171,9 +172,6 @@ private:
     void deleteCurrentCut();
     void mergeSelected();
     void renameCurrent();
-    void beginCutDrag(int cutIndex);
-    void dragCut(int cutIndex, int frame);
-    void finishCutDrag(int cutIndex, int oldFrame, int newFrame);
     void updateLoopRange();
     bool maybeSave();
     void openClipDialog();
@@ -197,14 +195,13 @@ private:
     bool m_kSetByHand = false;
     bool m_firstResultForClip = true;
     bool m_keepDocumentOnNextResult = false; ///< a project's saved cuts win over the next run
-    int m_dragOrigin = 0;
-    int m_dragCut = -1;
     int m_currentSegment = 0;
 
     SegmentationWorker* m_worker = nullptr;
     ClipLoadWorker* m_loader = nullptr;
     CutDocument* m_document = nullptr;
     QUndoStack* m_undo = nullptr;
+    CutDragController* m_drags = nullptr;
     PlaybackController* m_playback = nullptr;
     SegmentExporter* m_exporter = nullptr;
     SegmentOverlay m_overlay;

@@ -7,15 +7,21 @@
 
 namespace motioncuts {
 
-MoveCutCommand::MoveCutCommand(CutDocument* document, int cutIndex, int oldFrame, int newFrame, bool mergeable)
+MoveCutCommand::MoveCutCommand(CutDocument* document, int cutIndex, int oldFrame, int newFrame, bool mergeable, int gesture)
     : m_document(document)
     , m_cutIndex(cutIndex)
     , m_oldFrame(oldFrame)
     , m_newFrame(newFrame)
     , m_mergeable(mergeable)
+    , m_gesture(gesture)
     , m_wasHandEdited(document->isHandEdited())
 {
-    setText(QCoreApplication::translate("MoveCutCommand", "Move cut %1 to frame %2").arg(cutIndex + 1).arg(newFrame));
+    updateText();
+}
+
+void MoveCutCommand::updateText()
+{
+    setText(QCoreApplication::translate("MoveCutCommand", "Move cut %1 to frame %2").arg(m_cutIndex + 1).arg(m_newFrame));
 }
 
 void MoveCutCommand::redo()
@@ -33,10 +39,16 @@ void MoveCutCommand::undo()
 bool MoveCutCommand::mergeWith(const QUndoCommand* other)
 {
     const auto* move = static_cast<const MoveCutCommand*>(other);
-    if (move->m_cutIndex != m_cutIndex || !move->m_mergeable)
+    if (move->m_cutIndex != m_cutIndex || !move->m_mergeable || move->m_gesture != m_gesture)
         return false;
     m_newFrame = move->m_newFrame;
-    setText(QCoreApplication::translate("MoveCutCommand", "Move cut %1 to frame %2").arg(m_cutIndex + 1).arg(m_newFrame));
+    updateText();
+    if (m_newFrame == m_oldFrame) {
+        // Back where it started: the stack drops this command without calling undo(), so
+        // the flag this move set must be put back here.
+        setObsolete(true);
+        m_document->setHandEdited(m_wasHandEdited);
+    }
     return true;
 }
 

@@ -69,8 +69,12 @@ void SimilarityPlot::setOverlay(const SegmentOverlay& overlay)
 {
     const bool rangeChanged = !m_hasOverlay || overlay.firstFrame != m_overlay.firstFrame
         || overlay.lastFrame != m_overlay.lastFrame;
-    // A new overlay during a drag (e.g. a worker result) ends the drag without an edit.
-    if (m_drag == DragMode::Cut) m_drag = DragMode::None;
+    // The drag's own edits come back as overlays with the same cuts; only another set of
+    // cuts (e.g. a worker result replacing them) ends the drag.
+    if (m_drag == DragMode::Cut && overlay.cuts.size() != m_overlay.cuts.size()) {
+        m_drag = DragMode::None;
+        m_dragCut = -1;
+    }
     m_overlay = overlay;
     m_hasOverlay = true;
     if (rangeChanged) resetView();

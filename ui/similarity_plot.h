@@ -19,7 +19,8 @@ namespace motioncuts {
 /// All frame numbers are source frame numbers. The view zooms in time with the wheel
 /// (centred on the mouse), pans with a middle/right drag or shift+wheel, and resets with
 /// Ctrl+0 or a double-click. The widget never changes the overlay it was given except
-/// while a cut is being dragged (to draw it live); the owner applies the final edit.
+/// while a cut is being dragged (to draw it live); the owner applies the edit, live or on
+/// release, and the overlays it sends back meanwhile keep the drag going.
 class SimilarityPlot : public QWidget {
     Q_OBJECT
 public:

@@ -122,3 +122,19 @@ TEST(CutEditing, ReplacingWithAnAutomaticResultClearsTheHandEditedFlagAndUndoRes
     EXPECT_EQ(f.document.state(), edited);
     EXPECT_TRUE(f.document.isHandEdited());
 }
+
+TEST(CutEditing, MovesOfOneDragMergeAndADragBackToItsStartLeavesNoStep)
+{
+    Fixture f;
+    for (int frame = 505; frame <= 530; frame += 5)
+        f.undo.push(new MoveCutCommand(&f.document, 1, f.document.cuts()[1], frame, true, /*gesture=*/1));
+    EXPECT_EQ(f.undo.count(), 1);
+    f.undo.push(new MoveCutCommand(&f.document, 1, 530, 540, true, /*gesture=*/2)); // the next drag
+    EXPECT_EQ(f.undo.count(), 2);
+    f.undo.push(new MoveCutCommand(&f.document, 1, 540, 530, true, /*gesture=*/2)); // dragged back
+    EXPECT_EQ(f.undo.count(), 1);
+    EXPECT_EQ(f.document.cuts()[1], 530);
+    f.undo.undo();
+    EXPECT_EQ(f.document.cuts()[1], 500);
+    EXPECT_FALSE(f.document.isHandEdited());
+}
