@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ui/cut_document.h"
 
+#include "ui/segmentation_output.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -11,6 +13,7 @@ CutDocument::CutDocument(QObject* parent)
     : QObject(parent)
 {
     reset(1, 1);
+    m_hasClip = false;
 }
 
 void CutDocument::reset(int firstFrame, int lastFrame)
@@ -20,8 +23,18 @@ void CutDocument::reset(int firstFrame, int lastFrame)
     m_firstFrame = firstFrame;
     m_lastFrame = lastFrame;
     m_state = CutState{{}, {0}, {defaultName(0)}};
+    m_hasClip = true;
     setHandEdited(false);
+    setRun(nullptr);
     emit changed();
+}
+
+void CutDocument::setRun(std::shared_ptr<const SegmentationOutput> run)
+{
+    if (run == m_run)
+        return;
+    m_run = std::move(run);
+    emit runChanged();
 }
 
 int CutDocument::segmentFirst(int segment) const

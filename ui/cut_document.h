@@ -5,9 +5,12 @@
 
 #include <QObject>
 
+#include <memory>
 #include <vector>
 
 namespace motioncuts {
+
+struct SegmentationOutput;
 
 /// The cuts the editor shows: the single source of truth that the plot, heatmap, timeline,
 /// skeleton view and segment list are refreshed from (on changed()).
@@ -15,13 +18,20 @@ namespace motioncuts {
 /// Frames are source frame numbers in [firstFrame, lastFrame]. Editing functions keep the
 /// invariants (cuts strictly increasing, inside (firstFrame, lastFrame], one label and one
 /// name per segment); undo commands call them, views never edit directly.
+///
+/// Beside the cuts it keeps the automatic run they were last replaced by (its parameters,
+/// Ncut, timing, curve and graph), so that undoing a run brings back the run shown with the
+/// cuts it restores. Until reset() there is no clip: hasClip() is false and there are no
+/// segments to list.
 class CutDocument : public QObject {
     Q_OBJECT
 public:
     explicit CutDocument(QObject* parent = nullptr);
 
-    /// Starts a new clip: one segment covering [firstFrame, lastFrame], not hand edited.
+    /// Starts a new clip: one segment covering [firstFrame, lastFrame], not hand edited,
+    /// no run.
     void reset(int firstFrame, int lastFrame);
+    bool hasClip() const { return m_hasClip; }
 
     int firstFrame() const { return m_firstFrame; }
     int lastFrame() const { return m_lastFrame; }
@@ -43,6 +53,10 @@ public:
     /// std::invalid_argument; labels/names are padded or trimmed to the segment count.
     void setState(CutState state);
 
+    /// The automatic run behind the cuts (null before the first one); commands swap it.
+    const std::shared_ptr<const SegmentationOutput>& run() const { return m_run; }
+    void setRun(std::shared_ptr<const SegmentationOutput> run);
+
     /// Where a cut may move to: strictly between its neighbours. Returns the clamped frame.
     int clampCut(int cutIndex, int frame) const;
     /// Moves cut `cutIndex` to `frame` (clamped); returns the frame it ended at.
@@ -63,6 +77,7 @@ signals:
     /// Any change at all; views re-read the whole state (it is small).
     void changed();
     void handEditedChanged(bool edited);
+    void runChanged();
 
 private:
     void normalise(CutState& state) const;
@@ -71,6 +86,8 @@ private:
     int m_lastFrame = 1;
     CutState m_state;
     bool m_handEdited = false;
+    bool m_hasClip = false;
+    std::shared_ptr<const SegmentationOutput> m_run;
 };
 
 } // namespace motioncuts

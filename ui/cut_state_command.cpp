@@ -9,6 +9,8 @@ CutStateCommand::CutStateCommand(CutDocument* document, bool handEditedAfter)
     : m_document(document)
     , m_before(document->state())
     , m_after(m_before)
+    , m_runBefore(document->run())
+    , m_runAfter(m_runBefore)
     , m_wasHandEdited(document->isHandEdited())
     , m_handEditedAfter(handEditedAfter)
 {
@@ -17,12 +19,14 @@ CutStateCommand::CutStateCommand(CutDocument* document, bool handEditedAfter)
 void CutStateCommand::redo()
 {
     m_document->setState(m_after);
+    m_document->setRun(m_runAfter);
     m_document->setHandEdited(m_handEditedAfter);
 }
 
 void CutStateCommand::undo()
 {
     m_document->setState(m_before);
+    m_document->setRun(m_runBefore);
     m_document->setHandEdited(m_wasHandEdited);
 }
 

@@ -5,13 +5,17 @@
 
 #include <QUndoCommand>
 
+#include <memory>
+
 namespace motioncuts {
 
 class CutDocument;
+struct SegmentationOutput;
 
 /// An edit stored as the document's state before and after it: redo installs the after
-/// state, undo the before state and the previous "hand edited" flag. Subclasses only say
-/// what the after state is (in their constructors, into m_after) and name the step.
+/// state (and run), undo the before state, run and the previous "hand edited" flag.
+/// Subclasses only say what the after state is (in their constructors, into m_after and,
+/// for a new automatic result, m_runAfter) and name the step.
 class CutStateCommand : public QUndoCommand {
 public:
     void redo() final;
@@ -25,6 +29,8 @@ protected:
     CutDocument* m_document;
     CutState m_before;
     CutState m_after;
+    std::shared_ptr<const SegmentationOutput> m_runBefore;
+    std::shared_ptr<const SegmentationOutput> m_runAfter; ///< hand edits keep the run
 
 private:
     bool m_wasHandEdited;

@@ -23,6 +23,7 @@
 #include "ui/replace_cuts_command.h"
 #include "ui/segment_exporter.h"
 #include "ui/segment_list_model.h"
+#include "ui/segment_count_label.h"
 #include "ui/segment_list_view.h"
 #include "ui/segmentation_worker.h"
 #include "ui/similarity_plot.h"
@@ -164,7 +165,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     m_progress->setMaximumHeight(14);
     m_progress->setTextVisible(false);
     m_progress->hide();
-    m_jobLabel = new QLabel;
+    m_jobLabel = new SegmentCountLabel(m_document);
     m_loadLabel = new QLabel;
     m_loadLabel->hide();
     m_loadBusy = new QProgressBar;
@@ -475,7 +476,7 @@ void MainWindow::connectParts()
             return;
         m_progress->setValue(0);
         m_progress->show();
-        m_jobLabel->setText(tr("Segmenting…"));
+        m_jobLabel->setBusy(true);
     });
     connect(m_worker, &SegmentationWorker::progress, this, [this](quint64, double fraction) {
         m_progress->setValue(int(std::lround(fraction * 100.0)));
@@ -483,7 +484,7 @@ void MainWindow::connectParts()
     connect(m_worker, &SegmentationWorker::resultReady, this, &MainWindow::applyOutput);
     connect(m_worker, &SegmentationWorker::failed, this, [this](quint64 jobId, const QString& message) {
         m_progress->hide();
-        m_jobLabel->setText(tr("Segmentation failed"));
+        m_jobLabel->showFailed();
         statusBar()->showMessage(message, StatusTimeout * 2);
         m_parameters->showRunSummary(m_parameters->params(), NAN, 0.0, message);
         emit segmentationFailed(jobId, message);
@@ -491,6 +492,7 @@ void MainWindow::connectParts()
 
     // Editing.
     connect(m_document, &CutDocument::changed, this, &MainWindow::onDocumentChanged);
+    connect(m_document, &CutDocument::runChanged, this, &MainWindow::showRun);
     connect(m_undo, &QUndoStack::cleanChanged, this, &MainWindow::updateWindowTitle);
     connect(m_undo, &QUndoStack::indexChanged, this, &MainWindow::updateActions);
     connect(m_addCutAction, &QAction::triggered, this, &MainWindow::addCutAtPlayhead);
@@ -664,7 +666,6 @@ void MainWindow::installClip(std::shared_ptr<const Clip> clip, const QString& am
     m_clip = std::move(clip);
     m_clipPath = QFileInfo(amcPath).absoluteFilePath();
     m_projectPath.clear();
-    m_lastOutput.reset();
     m_firstResultForClip = true;
     m_keepDocumentOnNextResult = false;
     const Motion& motion = m_clip->motion;
@@ -674,11 +675,9 @@ void MainWindow::installClip(std::shared_ptr<const Clip> clip, const QString& am
     m_worker->setClip(m_clip);
     m_undo->clear();
     m_undo->setClean();
-    m_document->reset(first, last);
+    m_document->reset(first, last); // no run yet: clears the curve and the heatmap
     m_playback->setClip(first, last, motion.fps);
-    m_plot->setCurve({}, {});
     m_plot->setFrameRate(motion.fps);
-    m_heatmap->setGraph(nullptr, {});
     m_timeline->setFps(motion.fps);
     m_segmentModel->setFps(motion.fps);
     m_parameters->setSourceFps(motion.fps);
@@ -841,6 +840,11 @@ bool MainWindow::saveProjectDialog()
     return saveProject(path);
 }
 
+std::shared_ptr<const SegmentationOutput> MainWindow::lastOutput() const
+{
+    return m_document->run();
+}
+
 bool MainWindow::isModified() const
 {
     return m_clip && !m_undo->isClean();
@@ -940,11 +944,10 @@ void MainWindow::requestSegmentation()
 {
     if (!m_clip)
         return;
-    const quint64 jobId = m_worker->request(m_parameters->params());
-    m_jobLabel->setText(tr("Segmenting…"));
+    m_worker->request(m_parameters->params());
+    m_jobLabel->setBusy(true);
     m_progress->setValue(0);
     m_progress->show();
-    Q_UNUSED(jobId);
 }
 
 void MainWindow::applyOutput(const SegmentationOutput& output)
@@ -952,46 +955,66 @@ void MainWindow::applyOutput(const SegmentationOutput& output)
     if (output.jobId != m_worker->latestJobId())
         return; // a newer request exists; never show a stale result
     m_progress->hide();
-    m_lastOutput = output;
+    m_jobLabel->setBusy(false);
+    auto run = std::make_shared<const SegmentationOutput>(output);
     const SegmentationResult& result = output.result;
+    const CutState automatic = stateFromResult(result);
+    QString message = tr("Segmented into %n segment(s).", nullptr, result.segmentCount());
+    if (m_keepDocumentOnNextResult) {
+        // A project was just opened: its saved cuts stay, the run only refreshes the views.
+        m_keepDocumentOnNextResult = false;
+        m_document->setRun(run);
+    } else if (m_firstResultForClip) {
+        m_firstResultForClip = false;
+        m_document->setState(automatic);
+        m_document->setHandEdited(false);
+        m_document->setRun(run);
+    } else if (automatic.cuts == m_document->cuts() && automatic.labels == m_document->state().labels) {
+        m_document->setRun(run); // same cuts: nothing to undo, but the run shown is this one
+    } else if (!m_document->isHandEdited()
+               || m_dialogs->confirm(this, tr("Replace hand edits?"),
+                                     tr("The new automatic segmentation (%n segment(s)) would replace the cuts you edited by hand. "
+                                        "Replace them? (Undo brings them back.)", nullptr, result.segmentCount()))) {
+        // The run travels with its cuts, so undo brings back the parameters shown with them.
+        m_undo->push(new ReplaceCutsCommand(m_document, automatic, true,
+                                            tr("Automatic segmentation (σ %1, K %2)").arg(result.params.sigmaFrames, 0, 'f', 0).arg(result.params.k),
+                                            run));
+    } else {
+        // Declined: nothing of this run is shown (summary, status, export metadata).
+        message = tr("Kept your hand-edited cuts; press F5 to apply the automatic result later.");
+    }
+    statusBar()->showMessage(message, StatusTimeout);
+    emit segmentationApplied(output.jobId);
+}
+
+void MainWindow::showRun()
+{
+    const std::shared_ptr<const SegmentationOutput>& run = m_document->run();
+    if (!run) {
+        m_plot->setCurve({}, {});
+        m_heatmap->setGraph(nullptr, {});
+        m_parameters->clearRunSummary();
+        return;
+    }
     // w(k, k+1) is drawn at working frame k: one frame number per value.
-    std::vector<int> curveFrames = output.workingFrameNumbers;
-    curveFrames.resize(std::min(curveFrames.size(), output.neighbourSimilarity.size()));
-    std::vector<float> curve = output.neighbourSimilarity;
+    std::vector<int> curveFrames = run->workingFrameNumbers;
+    curveFrames.resize(std::min(curveFrames.size(), run->neighbourSimilarity.size()));
+    std::vector<float> curve = run->neighbourSimilarity;
     curve.resize(curveFrames.size());
     m_plot->setCurve(std::move(curve), std::move(curveFrames));
-    m_heatmap->setGraph(output.graph, output.workingFrameNumbers);
+    m_heatmap->setGraph(run->graph, run->workingFrameNumbers);
 
+    const SegmentationResult& result = run->result;
     QString status;
     if (result.status != SegmentationStatus::Ok)
         status = tr("Status: %1").arg(QString::fromUtf8(statusName(result.status)));
     for (const std::string& warning : result.warnings)
         status += (status.isEmpty() ? QString() : QStringLiteral("\n")) + QString::fromStdString(warning);
+    // The run's parameters: automatic sigma and K show the values chosen, and after an undo
+    // the panel describes the run on screen again (setParams starts no run).
+    m_parameters->setParams(result.params);
     m_parameters->showRunSummary(result.params, result.ncutValue, result.seconds, status);
-    m_jobLabel->setText(tr("%n segment(s) in %1 ms", nullptr, result.segmentCount()).arg(result.seconds * 1000.0, 0, 'f', 0));
-
-    const CutState automatic = stateFromResult(result);
-    if (m_keepDocumentOnNextResult) {
-        // A project was just opened: its saved cuts stay, the run only refreshes the views.
-        m_keepDocumentOnNextResult = false;
-    } else if (m_firstResultForClip) {
-        m_firstResultForClip = false;
-        m_document->setState(automatic);
-        m_document->setHandEdited(false);
-    } else if (!(automatic.cuts == m_document->cuts() && automatic.labels == m_document->state().labels)) {
-        bool replace = true;
-        if (m_document->isHandEdited())
-            replace = m_dialogs->confirm(this, tr("Replace hand edits?"),
-                                         tr("The new automatic segmentation (%n segment(s)) would replace the cuts you edited by hand. "
-                                            "Replace them? (Undo brings them back.)", nullptr, result.segmentCount()));
-        if (replace)
-            m_undo->push(new ReplaceCutsCommand(m_document, automatic, true,
-                                                tr("Automatic segmentation (σ %1, K %2)").arg(result.params.sigmaFrames, 0, 'f', 0).arg(result.params.k)));
-        else
-            statusBar()->showMessage(tr("Kept your hand-edited cuts; press F5 to apply the automatic result later."), StatusTimeout);
-    }
-    statusBar()->showMessage(tr("Segmented into %n segment(s).", nullptr, result.segmentCount()), StatusTimeout);
-    emit segmentationApplied(output.jobId);
+    updateKSuggestion();
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1160,8 +1183,10 @@ ExportRequest MainWindow::exportRequest(const QString& folder, bool selectedOnly
     if (selectedOnly)
         request.selected = m_segmentList->selectedSegments();
     if (m_clip) {
-        SegmentationResult result = m_lastOutput ? m_lastOutput->result : SegmentationResult{};
-        if (!m_lastOutput)
+        // The run behind the cuts on screen: never one whose cuts the user declined.
+        const auto& run = m_document->run();
+        SegmentationResult result = run ? run->result : SegmentationResult{};
+        if (!run)
             result.params = m_parameters->params();
         result.cuts = m_document->cuts();
         result.labels = m_document->state().labels;

@@ -31,6 +31,7 @@ class MsgHeatmap;
 class ParameterPanel;
 class PlaybackController;
 class RecentFiles;
+class SegmentCountLabel;
 class SegmentExporter;
 class SegmentListModel;
 class SegmentListView;
@@ -119,8 +120,9 @@ public:
     QDockWidget* segmentsDock() const { return m_segmentsDock; }
     QDockWidget* groundTruthDock() const { return m_groundTruthDock; }
     const SegmentOverlay& overlay() const { return m_overlay; }
-    /// Cuts of the newest automatic result shown (before any hand edit), source frames.
-    const std::optional<SegmentationOutput>& lastOutput() const { return m_lastOutput; }
+    /// The automatic run behind the cuts shown (null before the first); a declined run is
+    /// never it, and undo brings back the run of the cuts it restores.
+    std::shared_ptr<const SegmentationOutput> lastOutput() const;
     bool isModified() const;
 
 signals:
@@ -159,6 +161,7 @@ private:
 
     void requestSegmentation();
     void applyOutput(const SegmentationOutput& output);
+    void showRun();
     void onDocumentChanged();
     void updateOverlay();
     void updateActions();
@@ -190,7 +193,6 @@ private:
     std::shared_ptr<const Clip> m_clip;
     QString m_clipPath;
     QString m_projectPath;
-    std::optional<SegmentationOutput> m_lastOutput;
     std::unique_ptr<PendingOpen> m_pending; ///< the newest open request still reading
     bool m_kSetByHand = false;
     bool m_firstResultForClip = true;
@@ -225,7 +227,7 @@ private:
     QDockWidget* m_groundTruthDock = nullptr;
 
     QLabel* m_frameLabel = nullptr;
-    QLabel* m_jobLabel = nullptr;
+    SegmentCountLabel* m_jobLabel = nullptr;
     QProgressBar* m_progress = nullptr;
     QLabel* m_loadLabel = nullptr;
     QProgressBar* m_loadBusy = nullptr;

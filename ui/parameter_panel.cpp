@@ -14,6 +14,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace motioncuts {
@@ -74,6 +75,7 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     m_workingFps->setRange(5.0, 240.0);
     m_workingFps->setDecimals(0);
     m_workingFps->setSuffix(tr(" fps"));
+    m_workingFps->setKeyboardTracking(false); // "120" typed is one change, not 1, 12, 120
     m_workingFps->setToolTip(tr("The clip is resampled to this rate before segmenting (the paper uses 30 fps)"));
     m_fpsNote = new QLabel;
     m_fpsNote->setForegroundRole(QPalette::PlaceholderText);
@@ -178,6 +180,11 @@ void ParameterPanel::showRunSummary(const SegmentationParams& used, double ncutV
     m_summary->setText(text);
 }
 
+void ParameterPanel::clearRunSummary()
+{
+    m_summary->clear();
+}
+
 void ParameterPanel::readWidgets()
 {
     if (m_updating)
@@ -188,6 +195,8 @@ void ParameterPanel::readWidgets()
     p.refineCuts = m_refineCuts->isChecked();
     p.workingFps = m_workingFps->value();
     p.sigmaFrames = m_sigmaFrames->value();
+    if (p.workingFps != m_params.workingFps) // keep sigma's seconds, not its frames
+        p.sigmaFrames = std::max(1.0, std::round(m_params.sigmaSeconds() * p.workingFps));
     p.autoSigma = m_autoSigma->isChecked();
     p.k = m_k->value();
     p.autoK = m_autoK->isChecked();
@@ -204,19 +213,25 @@ void ParameterPanel::readWidgets()
 
 void ParameterPanel::writeWidgets()
 {
+    // Setting an unchanged value would still rewrite the box's text and lose what the user
+    // is typing there when a result arrives.
+    auto set = [](auto* box, auto value) {
+        if (box->value() != value)
+            box->setValue(value);
+    };
     m_updating = true;
     m_method->setCurrentIndex(m_method->findData(int(m_params.method)));
     m_featureSet->setCurrentIndex(m_featureSet->findData(int(m_params.featureSet)));
     m_refineCuts->setChecked(m_params.refineCuts);
-    m_workingFps->setValue(m_params.workingFps);
+    set(m_workingFps, m_params.workingFps);
     m_fpsNote->setText(tr("source %1 fps").arg(m_sourceFps, 0, 'f', 0));
-    m_sigmaFrames->setValue(m_params.sigmaFrames);
-    m_sigmaSeconds->setValue(m_params.sigmaSeconds());
+    set(m_sigmaFrames, m_params.sigmaFrames);
+    set(m_sigmaSeconds, m_params.sigmaSeconds());
     m_sigmaFrames->setToolTip(tr("Sigma in working frames at %1 fps").arg(m_params.workingFps, 0, 'f', 0));
     m_autoSigma->setChecked(m_params.autoSigma);
-    m_k->setValue(m_params.k);
+    set(m_k, m_params.k);
     m_autoK->setChecked(m_params.autoK);
-    m_minSegment->setValue(m_params.minSegmentSeconds);
+    set(m_minSegment, m_params.minSegmentSeconds);
     m_updating = false;
     updateEnabled();
 }

@@ -15,7 +15,8 @@ namespace motioncuts {
 
 /// The segmentation parameters (the paper's Fig. 8 D, grown up): method, feature set, working
 /// frame rate, sigma in working frames and in seconds (linked), K, automatic sigma/K, and
-/// the shortest segment. Every user change emits paramsChanged() once.
+/// the shortest segment. Every user change emits paramsChanged() once. Sigma is a duration:
+/// a new working rate keeps its seconds and changes its frames.
 class ParameterPanel : public QWidget {
     Q_OBJECT
 public:
@@ -28,6 +29,7 @@ public:
     void setSourceFps(double fps);
     /// What the last run actually used (automatic sigma and K filled in), and its outcome.
     void showRunSummary(const SegmentationParams& used, double ncutValue, double seconds, const QString& status);
+    void clearRunSummary();
 
     // Exposed for tests and keyboard focus.
     QDoubleSpinBox* sigmaFramesBox() const { return m_sigmaFrames; }

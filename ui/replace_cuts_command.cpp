@@ -5,10 +5,13 @@
 
 namespace motioncuts {
 
-ReplaceCutsCommand::ReplaceCutsCommand(CutDocument* document, CutState after, bool automatic, const QString& text)
+ReplaceCutsCommand::ReplaceCutsCommand(CutDocument* document, CutState after, bool automatic, const QString& text,
+                                       std::shared_ptr<const SegmentationOutput> run)
     : CutStateCommand(document, /*handEditedAfter=*/!automatic)
 {
     m_after = std::move(after);
+    if (run)
+        m_runAfter = std::move(run);
     setText(text);
 }
 

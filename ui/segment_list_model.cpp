@@ -9,7 +9,7 @@ namespace motioncuts {
 SegmentListModel::SegmentListModel(CutDocument* document, QObject* parent)
     : QAbstractTableModel(parent)
     , m_document(document)
-    , m_rows(document->segmentCount())
+    , m_rows(documentRows())
 {
     connect(document, &CutDocument::changed, this, &SegmentListModel::documentChanged);
 }
@@ -21,12 +21,19 @@ void SegmentListModel::setFps(double fps)
         emit dataChanged(index(0, DurationColumn), index(m_rows - 1, DurationColumn));
 }
 
+int SegmentListModel::documentRows() const
+{
+    // Without a clip the document's placeholder segment is not a segment of anything.
+    return m_document->hasClip() ? m_document->segmentCount() : 0;
+}
+
 void SegmentListModel::documentChanged()
 {
-    const int rows = m_document->segmentCount();
+    const int rows = documentRows();
     if (rows == m_rows) {
         // Same rows (a moved cut or a rename): keep selection and editors alive.
-        emit dataChanged(index(0, 0), index(rows - 1, ColumnCount - 1));
+        if (rows > 0)
+            emit dataChanged(index(0, 0), index(rows - 1, ColumnCount - 1));
         return;
     }
     beginResetModel();

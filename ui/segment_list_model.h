@@ -35,6 +35,7 @@ public:
     bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
 
 private:
+    int documentRows() const;
     void documentChanged();
 
     CutDocument* m_document;

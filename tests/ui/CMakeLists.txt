@@ -36,6 +36,8 @@ motioncuts_add_ui_test(ui_segmentation_worker_test SOURCES segmentation_worker_t
 motioncuts_add_ui_test(ui_clip_load_worker_test SOURCES clip_load_worker_test.cpp)
 motioncuts_add_ui_test(ui_main_window_test NEEDS_DISPLAY SOURCES main_window_test.cpp)
 motioncuts_add_ui_test(ui_cut_drag_controller_test NEEDS_DISPLAY SOURCES cut_drag_controller_test.cpp)
+motioncuts_add_ui_test(ui_parameter_panel_test NEEDS_DISPLAY SOURCES parameter_panel_test.cpp)
+motioncuts_add_ui_test(ui_segment_count_label_test NEEDS_DISPLAY SOURCES segment_count_label_test.cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views/CMakeLists.txt)
   add_subdirectory(views)

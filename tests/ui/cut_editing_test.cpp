@@ -7,11 +7,13 @@
 #include "ui/remove_cut_command.h"
 #include "ui/rename_segment_command.h"
 #include "ui/replace_cuts_command.h"
+#include "ui/segmentation_output.h"
 
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 
 using namespace motioncuts;
@@ -137,4 +139,23 @@ TEST(CutEditing, MovesOfOneDragMergeAndADragBackToItsStartLeavesNoStep)
     f.undo.undo();
     EXPECT_EQ(f.document.cuts()[1], 500);
     EXPECT_FALSE(f.document.isHandEdited());
+}
+
+TEST(CutEditing, UndoingAnAutomaticResultBringsBackTheRunShownWithTheCutsBefore)
+{
+    Fixture f;
+    auto first = std::make_shared<SegmentationOutput>();
+    first->result.params.k = 4;
+    f.document.setRun(first);
+    auto second = std::make_shared<SegmentationOutput>();
+    second->result.params.k = 2;
+    f.undo.push(new ReplaceCutsCommand(&f.document, CutState{{300}, {0, 1}, {}}, true, QStringLiteral("auto"), second));
+    EXPECT_EQ(f.document.run(), second);
+    f.undo.push(new RenameSegmentCommand(&f.document, 0, QStringLiteral("walk"))); // a hand edit keeps the run
+    EXPECT_EQ(f.document.run(), second);
+    f.undo.undo();
+    f.undo.undo();
+    EXPECT_EQ(f.document.run(), first);
+    f.undo.redo();
+    EXPECT_EQ(f.document.run(), second);
 }

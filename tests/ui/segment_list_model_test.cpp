@@ -36,6 +36,16 @@ TEST(SegmentListModel, PassesTheModelTesterThroughEveryKindOfEdit)
     EXPECT_EQ(model.rowCount(), 1);
 }
 
+TEST(SegmentListModel, HasNoRowsBeforeAClipIsOpen)
+{
+    CutDocument document; // no clip: its placeholder segment is no segment to list
+    SegmentListModel model(&document);
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::Fatal);
+    EXPECT_EQ(model.rowCount(), 0);
+    document.reset(1, 400);
+    EXPECT_EQ(model.rowCount(), 1);
+}
+
 TEST(SegmentListModel, ShowsStartEndDurationAndLabelOfEachSegment)
 {
     CutDocument document;
