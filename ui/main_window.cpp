@@ -14,6 +14,7 @@
 #include "ui/merge_segments_command.h"
 #include "ui/metatypes.h"
 #include "ui/msg_heatmap.h"
+#include "ui/pane_scroll_area.h"
 #include "ui/parameter_panel.h"
 #include "ui/playback_controller.h"
 #include "ui/project_file.h"
@@ -68,8 +69,9 @@ namespace {
 
 constexpr int StatusTimeout = 6000;
 /// Version of the saved dock layout; bumped when the set of panes changes (2: playback
-/// became a dock), so an older layout is ignored instead of leaving a pane nowhere.
-constexpr int LayoutVersion = 2;
+/// became a dock; 3: all panes nested in one area), so an older layout is ignored instead of
+/// leaving a pane nowhere.
+constexpr int LayoutVersion = 3;
 
 QString frameTime(int frame, int firstFrame, double fps)
 {
@@ -137,6 +139,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     m_plot = new SimilarityPlot;
     m_heatmap = new MsgHeatmap;
     m_skeleton = new SkeletonView;
+    m_skeleton->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding); // takes the window's extra room
     m_timeline = new TimelineWidget;
     m_segmentModel = new SegmentListModel(m_document, this);
     m_segmentModel->setRenameHandler([this](int segment, const QString& name) {
@@ -347,8 +350,8 @@ void MainWindow::buildDocks()
     };
     m_playbackDock = dock(tr("Skeleton Playback"), QStringLiteral("PlaybackDock"), m_playbackPane);
     m_plotDock = dock(tr("Neighbour Similarity"), QStringLiteral("SimilarityDock"), m_plot);
-    m_parametersDock = dock(tr("Parameters"), QStringLiteral("ParametersDock"), m_parameters);
-    m_groundTruthDock = dock(tr("Ground Truth"), QStringLiteral("GroundTruthDock"), m_groundTruth);
+    m_parametersDock = dock(tr("Parameters"), QStringLiteral("ParametersDock"), new PaneScrollArea(m_parameters));
+    m_groundTruthDock = dock(tr("Ground Truth"), QStringLiteral("GroundTruthDock"), new PaneScrollArea(m_groundTruth));
     m_heatmapDock = dock(tr("Motion Similarity Graph"), QStringLiteral("HeatmapDock"), m_heatmap);
     m_segmentsDock = dock(tr("Segments"), QStringLiteral("SegmentsDock"), m_segmentList);
     applyDefaultLayout();
@@ -359,26 +362,26 @@ void MainWindow::buildDocks()
 void MainWindow::applyDefaultLayout()
 {
     // The plot spans the top; below it: parameters and ground truth | playback | heatmap and
-    // segments. The playback column takes what the fixed-width side columns leave.
-    setCorner(Qt::TopLeftCorner, Qt::TopDockWidgetArea);
-    setCorner(Qt::TopRightCorner, Qt::TopDockWidgetArea);
+    // segments. All of it is one nested dock area: with no central widget, QMainWindow gives
+    // a window's extra height to its top area (the plot), while inside an area it goes to
+    // the pane that expands, the skeleton view.
     const QList<QDockWidget*> docks{m_plotDock, m_parametersDock, m_groundTruthDock, m_playbackDock, m_heatmapDock, m_segmentsDock};
     for (QDockWidget* d : docks) {
         d->setFloating(false);
         removeDockWidget(d);
     }
-    addDockWidget(Qt::TopDockWidgetArea, m_plotDock);
-    addDockWidget(Qt::LeftDockWidgetArea, m_parametersDock);
+    addDockWidget(Qt::LeftDockWidgetArea, m_plotDock);
+    splitDockWidget(m_plotDock, m_parametersDock, Qt::Vertical);
     splitDockWidget(m_parametersDock, m_playbackDock, Qt::Horizontal);
+    splitDockWidget(m_playbackDock, m_heatmapDock, Qt::Horizontal);
     splitDockWidget(m_parametersDock, m_groundTruthDock, Qt::Vertical);
-    addDockWidget(Qt::RightDockWidgetArea, m_heatmapDock);
     splitDockWidget(m_heatmapDock, m_segmentsDock, Qt::Vertical);
     for (QDockWidget* d : docks)
         d->show();
     const int side = 330, heatmap = 440;
     const int playback = std::max(400, width() - side - heatmap);
     resizeDocks({m_parametersDock, m_playbackDock, m_heatmapDock}, {side, playback, heatmap}, Qt::Horizontal);
-    resizeDocks({m_plotDock}, {230}, Qt::Vertical);
+    resizeDocks({m_plotDock, m_playbackDock}, {230, std::max(300, height() - 230)}, Qt::Vertical);
     resizeDocks({m_heatmapDock, m_segmentsDock}, {420, 260}, Qt::Vertical);
     resizeDocks({m_parametersDock, m_groundTruthDock}, {420, 260}, Qt::Vertical);
 }
@@ -412,13 +415,15 @@ QWidget* MainWindow::buildTransport()
     button(m_nextCutAction, QStyle::SP_MediaSkipForward);
     m_loopAction->setIconText(tr("Loop"));
     button(m_loopAction, QStyle::SP_CustomBase);
-    layout->addSpacing(12);
-    layout->addWidget(new QLabel(tr("Speed:")));
+    layout->addSpacing(8);
+    // No "Speed:" label: the "1×" says what it is, and the bar must fit beside 1024-pixel-wide
+    // side panes with the frame counter in full.
     m_speed = new QComboBox;
     for (double s : {0.25, 0.5, 1.0, 2.0, 4.0})
         m_speed->addItem(QStringLiteral("%1×").arg(s), s);
     m_speed->setCurrentIndex(2);
     m_speed->setToolTip(tr("Playback speed relative to the clip's capture rate"));
+    m_speed->setAccessibleName(tr("Playback speed"));
     layout->addWidget(m_speed);
     layout->addStretch(1);
     m_frameLabel = new QLabel;

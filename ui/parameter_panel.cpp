@@ -54,22 +54,29 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // A narrow pane puts fields under their labels; the check boxes span the whole row, so
+    // they line up whether their neighbours wrap or not.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     layout->addLayout(form);
 
     m_method = new QComboBox;
+    m_method->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon); // long names elide
+    m_method->setMinimumContentsLength(12);
     for (Method m : {Method::Spectral, Method::Exact, Method::Pca, Method::Ppca, Method::Gmm})
         m_method->addItem(methodLabel(m), int(m));
     m_method->setToolTip(tr("Segmentation method; the baselines ignore sigma"));
     form->addRow(tr("&Method:"), m_method);
 
     m_featureSet = new QComboBox;
+    m_featureSet->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_featureSet->setMinimumContentsLength(12);
     for (FeatureSet f : {FeatureSet::RootDistances, FeatureSet::JointAngles, FeatureSet::Quaternions, FeatureSet::Windowed})
         m_featureSet->addItem(featureLabel(f), int(f));
     form->addRow(tr("&Features:"), m_featureSet);
     m_refineCuts = new QCheckBox(tr("Refine cuts on per-frame poses"));
     m_refineCuts->setToolTip(tr("Windowed features: re-place each cut, within one window, by the normalized cut "
                                 "on per-frame joint rotations (the window blurs boundaries)"));
-    form->addRow(QString(), m_refineCuts);
+    form->addRow(m_refineCuts);
 
     m_workingFps = new QDoubleSpinBox;
     m_workingFps->setRange(5.0, 240.0);
@@ -105,7 +112,7 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     sigmaLabel->setBuddy(m_sigmaFrames);
     form->addRow(sigmaLabel, sigmaRow);
     m_autoSigma = new QCheckBox(tr("Choose sigma automatically"));
-    form->addRow(QString(), m_autoSigma);
+    form->addRow(m_autoSigma);
 
     m_k = new QSpinBox;
     m_k->setRange(1, 100);
@@ -113,7 +120,7 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     m_k->setToolTip(tr("Number of segments K"));
     form->addRow(tr("Segments &K:"), m_k);
     m_autoK = new QCheckBox(tr("Choose K automatically"));
-    form->addRow(QString(), m_autoK);
+    form->addRow(m_autoK);
 
     m_minSegment = new QDoubleSpinBox;
     m_minSegment->setRange(0.0, 60.0);
