@@ -50,6 +50,7 @@ add_library(motioncuts_ui STATIC
     export_request.h
     segment_exporter.h segment_exporter.cpp
     export_dialog.h export_dialog.cpp
+    export_folder.h export_folder.cpp
     project_file.h project_file.cpp
     recent_files.h recent_files.cpp
     error_dialog.h error_dialog.cpp

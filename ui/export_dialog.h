@@ -4,17 +4,22 @@
 #include <QDialog>
 
 class QCheckBox;
+class QLabel;
 class QLineEdit;
 
 namespace motioncuts {
 
 /// Asks where and what to export: motion files (AMC + ASF, BVH) for every or the selected
-/// segments, and the cut list as CSV, JSON and Audacity labels.
+/// segments, and the cut list as CSV, JSON and Audacity labels. By default every segment in
+/// every format. A folder that does not exist yet is created when Export is pressed.
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
     /// `selectedCount` 0 disables "only selected segments".
     ExportDialog(const QString& folder, int segmentCount, int selectedCount, QWidget* parent = nullptr);
+
+    /// Unchecks and disables AMC + ASF (a BVH clip's skeleton has no ASF form), saying why.
+    void setAmcUnavailable(const QString& reason);
 
     QString folder() const;
     bool selectedOnly() const;
@@ -26,8 +31,10 @@ public:
 
 private:
     void updateOk();
+    void exportPressed();
 
     QLineEdit* m_folder;
+    QLabel* m_folderNote;
     QCheckBox* m_selectedOnly;
     QCheckBox* m_amc;
     QCheckBox* m_bvh;

@@ -10,6 +10,7 @@
 #include "ui/cut_drag_controller.h"
 #include "ui/error_dialog.h"
 #include "ui/export_dialog.h"
+#include "ui/export_folder.h"
 #include "ui/ground_truth_panel.h"
 #include "ui/merge_segments_command.h"
 #include "ui/metatypes.h"
@@ -1228,12 +1229,13 @@ void MainWindow::exportDialog()
 {
     if (!m_clip)
         return;
-    QSettings settings;
-    const QString folder = settings.value(QStringLiteral("export/folder"), QFileInfo(m_clipPath).absolutePath()).toString();
-    ExportDialog dialog(folder, m_document->segmentCount(), int(m_segmentList->selectedSegments().size()), this);
+    ExportDialog dialog(ExportFolder::suggestion(trialOf(m_clipPath)), m_document->segmentCount(),
+                        int(m_segmentList->selectedSegments().size()), this);
+    if (m_clip->format == ClipFormat::Bvh)
+        dialog.setAmcUnavailable(tr("A BVH skeleton cannot be written as an ASF: its joints' children may start anywhere."));
     if (dialog.exec() != QDialog::Accepted)
         return;
-    settings.setValue(QStringLiteral("export/folder"), dialog.folder());
+    ExportFolder::remember(dialog.folder());
     ExportRequest request = exportRequest(dialog.folder(), dialog.selectedOnly());
     request.amc = dialog.amc();
     request.bvh = dialog.bvh();
