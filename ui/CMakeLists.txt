@@ -35,6 +35,7 @@ add_library(motioncuts_ui STATIC
     move_cut_command.h move_cut_command.cpp
     cut_drag_controller.h cut_drag_controller.cpp
     segment_count_label.h segment_count_label.cpp
+    spin_box_focus_guard.h spin_box_focus_guard.cpp
     pane_scroll_area.h pane_scroll_area.cpp
     add_cut_command.h add_cut_command.cpp
     remove_cut_command.h remove_cut_command.cpp

@@ -30,6 +30,7 @@
 #include "ui/segmentation_worker.h"
 #include "ui/similarity_plot.h"
 #include "ui/skeleton_view.h"
+#include "ui/spin_box_focus_guard.h"
 #include "ui/timeline_widget.h"
 #include "ui/user_dialogs.h"
 
@@ -341,10 +342,13 @@ void MainWindow::buildMenus()
 
 void MainWindow::buildDocks()
 {
-    auto dock = [this](const QString& title, const QString& name, QWidget* widget) {
+    // Typing a value into a pane must not keep Space and the arrows from the transport.
+    auto* focusGuard = new SpinBoxFocusGuard(m_timeline, this);
+    auto dock = [this, focusGuard](const QString& title, const QString& name, QWidget* widget) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name); // saveState() keys the layout by object name
         d->setWidget(widget);
+        focusGuard->watch(d);
         d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
         m_viewMenu->addAction(d->toggleViewAction());
         return d;

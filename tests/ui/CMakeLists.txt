@@ -39,6 +39,7 @@ motioncuts_add_ui_test(ui_cut_drag_controller_test NEEDS_DISPLAY SOURCES cut_dra
 motioncuts_add_ui_test(ui_main_window_size_test NEEDS_DISPLAY SOURCES main_window_size_test.cpp)
 motioncuts_add_ui_test(ui_parameter_panel_test NEEDS_DISPLAY SOURCES parameter_panel_test.cpp)
 motioncuts_add_ui_test(ui_segment_count_label_test NEEDS_DISPLAY SOURCES segment_count_label_test.cpp)
+motioncuts_add_ui_test(ui_spin_box_focus_guard_test NEEDS_DISPLAY SOURCES spin_box_focus_guard_test.cpp)
 motioncuts_add_ui_test(ui_export_dialog_test NEEDS_DISPLAY SOURCES export_dialog_test.cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views/CMakeLists.txt)
