@@ -183,21 +183,25 @@ TEST_F(MainWindowTest, DraggingACutIsOneUndoStep)
     ASSERT_GE(window->document()->cuts().size(), 2u);
     const std::vector<int> before = window->document()->cuts();
     const int start = before[1];
+    // The mouse, not the plot's signals: a drag that stops following it must fail here.
     SimilarityPlot* plot = window->similarityPlot();
-    emit plot->cutDragStarted(1);
-    for (int step = 1; step <= 10; ++step)
-        emit plot->cutDragMoved(1, start + step * 6);
-    EXPECT_EQ(window->document()->cuts()[1], start + 60); // live while dragging
-    emit plot->cutDragFinished(1, start, start + 60);
+    const QPoint handle = plot->cutHandleCentre(1).toPoint();
+    QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, handle);
+    for (int dx = 4; dx <= 40; dx += 4)
+        QTest::mouseMove(plot, handle + QPoint(dx, 0));
+    const int dragged = window->document()->cuts()[1];
+    EXPECT_NEAR(dragged, plot->frameAtX(handle.x() + 40), 1); // live while dragging
+    QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, handle + QPoint(40, 0));
 
     EXPECT_EQ(window->undoStack()->count(), 1);
-    EXPECT_EQ(window->document()->cuts()[1], start + 60);
+    EXPECT_EQ(window->document()->cuts()[1], dragged);
+    EXPECT_GT(dragged, start);
     EXPECT_TRUE(window->document()->isHandEdited());
     EXPECT_TRUE(window->isModified());
     window->undoStack()->undo();
     EXPECT_EQ(window->document()->cuts(), before);
     window->undoStack()->redo();
-    EXPECT_EQ(window->document()->cuts()[1], start + 60);
+    EXPECT_EQ(window->document()->cuts()[1], dragged);
     EXPECT_EQ(window->timeline()->isVisible(), true);
 }
 
