@@ -33,6 +33,10 @@ add_library(motioncuts_ui STATIC
     cut_state.h
     cut_state_command.h cut_state_command.cpp
     move_cut_command.h move_cut_command.cpp
+    cut_drag_controller.h cut_drag_controller.cpp
+    segment_count_label.h segment_count_label.cpp
+    spin_box_focus_guard.h spin_box_focus_guard.cpp
+    pane_scroll_area.h pane_scroll_area.cpp
     add_cut_command.h add_cut_command.cpp
     remove_cut_command.h remove_cut_command.cpp
     merge_segments_command.h merge_segments_command.cpp
@@ -47,6 +51,7 @@ add_library(motioncuts_ui STATIC
     export_request.h
     segment_exporter.h segment_exporter.cpp
     export_dialog.h export_dialog.cpp
+    export_folder.h export_folder.cpp
     project_file.h project_file.cpp
     recent_files.h recent_files.cpp
     error_dialog.h error_dialog.cpp

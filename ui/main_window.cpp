@@ -7,13 +7,15 @@
 #include "ui/add_cut_command.h"
 #include "ui/clip_load_worker.h"
 #include "ui/cut_document.h"
+#include "ui/cut_drag_controller.h"
 #include "ui/error_dialog.h"
 #include "ui/export_dialog.h"
+#include "ui/export_folder.h"
 #include "ui/ground_truth_panel.h"
 #include "ui/merge_segments_command.h"
 #include "ui/metatypes.h"
-#include "ui/move_cut_command.h"
 #include "ui/msg_heatmap.h"
+#include "ui/pane_scroll_area.h"
 #include "ui/parameter_panel.h"
 #include "ui/playback_controller.h"
 #include "ui/project_file.h"
@@ -23,10 +25,12 @@
 #include "ui/replace_cuts_command.h"
 #include "ui/segment_exporter.h"
 #include "ui/segment_list_model.h"
+#include "ui/segment_count_label.h"
 #include "ui/segment_list_view.h"
 #include "ui/segmentation_worker.h"
 #include "ui/similarity_plot.h"
 #include "ui/skeleton_view.h"
+#include "ui/spin_box_focus_guard.h"
 #include "ui/timeline_widget.h"
 #include "ui/user_dialogs.h"
 
@@ -67,8 +71,9 @@ namespace {
 
 constexpr int StatusTimeout = 6000;
 /// Version of the saved dock layout; bumped when the set of panes changes (2: playback
-/// became a dock), so an older layout is ignored instead of leaving a pane nowhere.
-constexpr int LayoutVersion = 2;
+/// became a dock; 3: all panes nested in one area), so an older layout is ignored instead of
+/// leaving a pane nowhere.
+constexpr int LayoutVersion = 3;
 
 QString frameTime(int frame, int firstFrame, double fps)
 {
@@ -128,6 +133,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     m_loader = new ClipLoadWorker(this);
     m_document = new CutDocument(this);
     m_undo = new QUndoStack(this);
+    m_drags = new CutDragController(m_document, m_undo, this);
     m_playback = new PlaybackController(this);
     m_exporter = new SegmentExporter(this);
 
@@ -135,6 +141,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     m_plot = new SimilarityPlot;
     m_heatmap = new MsgHeatmap;
     m_skeleton = new SkeletonView;
+    m_skeleton->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding); // takes the window's extra room
     m_timeline = new TimelineWidget;
     m_segmentModel = new SegmentListModel(m_document, this);
     m_segmentModel->setRenameHandler([this](int segment, const QString& name) {
@@ -163,7 +170,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     m_progress->setMaximumHeight(14);
     m_progress->setTextVisible(false);
     m_progress->hide();
-    m_jobLabel = new QLabel;
+    m_jobLabel = new SegmentCountLabel(m_document);
     m_loadLabel = new QLabel;
     m_loadLabel->hide();
     m_loadBusy = new QProgressBar;
@@ -335,18 +342,21 @@ void MainWindow::buildMenus()
 
 void MainWindow::buildDocks()
 {
-    auto dock = [this](const QString& title, const QString& name, QWidget* widget) {
+    // Typing a value into a pane must not keep Space and the arrows from the transport.
+    auto* focusGuard = new SpinBoxFocusGuard(m_timeline, this);
+    auto dock = [this, focusGuard](const QString& title, const QString& name, QWidget* widget) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name); // saveState() keys the layout by object name
         d->setWidget(widget);
+        focusGuard->watch(d);
         d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
         m_viewMenu->addAction(d->toggleViewAction());
         return d;
     };
     m_playbackDock = dock(tr("Skeleton Playback"), QStringLiteral("PlaybackDock"), m_playbackPane);
     m_plotDock = dock(tr("Neighbour Similarity"), QStringLiteral("SimilarityDock"), m_plot);
-    m_parametersDock = dock(tr("Parameters"), QStringLiteral("ParametersDock"), m_parameters);
-    m_groundTruthDock = dock(tr("Ground Truth"), QStringLiteral("GroundTruthDock"), m_groundTruth);
+    m_parametersDock = dock(tr("Parameters"), QStringLiteral("ParametersDock"), new PaneScrollArea(m_parameters));
+    m_groundTruthDock = dock(tr("Ground Truth"), QStringLiteral("GroundTruthDock"), new PaneScrollArea(m_groundTruth));
     m_heatmapDock = dock(tr("Motion Similarity Graph"), QStringLiteral("HeatmapDock"), m_heatmap);
     m_segmentsDock = dock(tr("Segments"), QStringLiteral("SegmentsDock"), m_segmentList);
     applyDefaultLayout();
@@ -357,26 +367,26 @@ void MainWindow::buildDocks()
 void MainWindow::applyDefaultLayout()
 {
     // The plot spans the top; below it: parameters and ground truth | playback | heatmap and
-    // segments. The playback column takes what the fixed-width side columns leave.
-    setCorner(Qt::TopLeftCorner, Qt::TopDockWidgetArea);
-    setCorner(Qt::TopRightCorner, Qt::TopDockWidgetArea);
+    // segments. All of it is one nested dock area: with no central widget, QMainWindow gives
+    // a window's extra height to its top area (the plot), while inside an area it goes to
+    // the pane that expands, the skeleton view.
     const QList<QDockWidget*> docks{m_plotDock, m_parametersDock, m_groundTruthDock, m_playbackDock, m_heatmapDock, m_segmentsDock};
     for (QDockWidget* d : docks) {
         d->setFloating(false);
         removeDockWidget(d);
     }
-    addDockWidget(Qt::TopDockWidgetArea, m_plotDock);
-    addDockWidget(Qt::LeftDockWidgetArea, m_parametersDock);
+    addDockWidget(Qt::LeftDockWidgetArea, m_plotDock);
+    splitDockWidget(m_plotDock, m_parametersDock, Qt::Vertical);
     splitDockWidget(m_parametersDock, m_playbackDock, Qt::Horizontal);
+    splitDockWidget(m_playbackDock, m_heatmapDock, Qt::Horizontal);
     splitDockWidget(m_parametersDock, m_groundTruthDock, Qt::Vertical);
-    addDockWidget(Qt::RightDockWidgetArea, m_heatmapDock);
     splitDockWidget(m_heatmapDock, m_segmentsDock, Qt::Vertical);
     for (QDockWidget* d : docks)
         d->show();
     const int side = 330, heatmap = 440;
     const int playback = std::max(400, width() - side - heatmap);
     resizeDocks({m_parametersDock, m_playbackDock, m_heatmapDock}, {side, playback, heatmap}, Qt::Horizontal);
-    resizeDocks({m_plotDock}, {230}, Qt::Vertical);
+    resizeDocks({m_plotDock, m_playbackDock}, {230, std::max(300, height() - 230)}, Qt::Vertical);
     resizeDocks({m_heatmapDock, m_segmentsDock}, {420, 260}, Qt::Vertical);
     resizeDocks({m_parametersDock, m_groundTruthDock}, {420, 260}, Qt::Vertical);
 }
@@ -410,13 +420,15 @@ QWidget* MainWindow::buildTransport()
     button(m_nextCutAction, QStyle::SP_MediaSkipForward);
     m_loopAction->setIconText(tr("Loop"));
     button(m_loopAction, QStyle::SP_CustomBase);
-    layout->addSpacing(12);
-    layout->addWidget(new QLabel(tr("Speed:")));
+    layout->addSpacing(8);
+    // No "Speed:" label: the "1×" says what it is, and the bar must fit beside 1024-pixel-wide
+    // side panes with the frame counter in full.
     m_speed = new QComboBox;
     for (double s : {0.25, 0.5, 1.0, 2.0, 4.0})
         m_speed->addItem(QStringLiteral("%1×").arg(s), s);
     m_speed->setCurrentIndex(2);
     m_speed->setToolTip(tr("Playback speed relative to the clip's capture rate"));
+    m_speed->setAccessibleName(tr("Playback speed"));
     layout->addWidget(m_speed);
     layout->addStretch(1);
     m_frameLabel = new QLabel;
@@ -474,7 +486,7 @@ void MainWindow::connectParts()
             return;
         m_progress->setValue(0);
         m_progress->show();
-        m_jobLabel->setText(tr("Segmenting…"));
+        m_jobLabel->setBusy(true);
     });
     connect(m_worker, &SegmentationWorker::progress, this, [this](quint64, double fraction) {
         m_progress->setValue(int(std::lround(fraction * 100.0)));
@@ -482,7 +494,7 @@ void MainWindow::connectParts()
     connect(m_worker, &SegmentationWorker::resultReady, this, &MainWindow::applyOutput);
     connect(m_worker, &SegmentationWorker::failed, this, [this](quint64 jobId, const QString& message) {
         m_progress->hide();
-        m_jobLabel->setText(tr("Segmentation failed"));
+        m_jobLabel->showFailed();
         statusBar()->showMessage(message, StatusTimeout * 2);
         m_parameters->showRunSummary(m_parameters->params(), NAN, 0.0, message);
         emit segmentationFailed(jobId, message);
@@ -490,27 +502,20 @@ void MainWindow::connectParts()
 
     // Editing.
     connect(m_document, &CutDocument::changed, this, &MainWindow::onDocumentChanged);
+    connect(m_document, &CutDocument::runChanged, this, &MainWindow::showRun);
     connect(m_undo, &QUndoStack::cleanChanged, this, &MainWindow::updateWindowTitle);
     connect(m_undo, &QUndoStack::indexChanged, this, &MainWindow::updateActions);
     connect(m_addCutAction, &QAction::triggered, this, &MainWindow::addCutAtPlayhead);
     connect(m_deleteCutAction, &QAction::triggered, this, &MainWindow::deleteCurrentCut);
     connect(m_mergeAction, &QAction::triggered, this, &MainWindow::mergeSelected);
     connect(m_renameAction, &QAction::triggered, this, &MainWindow::renameCurrent);
-    for (QObject* source : {static_cast<QObject*>(m_plot), static_cast<QObject*>(m_timeline)}) {
-        if (auto* plot = qobject_cast<SimilarityPlot*>(source)) {
-            connect(plot, &SimilarityPlot::cutDragStarted, this, &MainWindow::beginCutDrag);
-            connect(plot, &SimilarityPlot::cutDragMoved, this, &MainWindow::dragCut);
-            connect(plot, &SimilarityPlot::cutDragFinished, this, &MainWindow::finishCutDrag);
-            connect(plot, &SimilarityPlot::cutClicked, this, [this](int cut) { m_playback->seek(m_document->cuts()[size_t(cut)]); });
-            connect(plot, &SimilarityPlot::seekRequested, m_playback, &PlaybackController::seek);
-        } else if (auto* timeline = qobject_cast<TimelineWidget*>(source)) {
-            connect(timeline, &TimelineWidget::cutDragStarted, this, &MainWindow::beginCutDrag);
-            connect(timeline, &TimelineWidget::cutDragMoved, this, &MainWindow::dragCut);
-            connect(timeline, &TimelineWidget::cutDragFinished, this, &MainWindow::finishCutDrag);
-            connect(timeline, &TimelineWidget::cutClicked, this, [this](int cut) { m_playback->seek(m_document->cuts()[size_t(cut)]); });
-            connect(timeline, &TimelineWidget::seekRequested, m_playback, &PlaybackController::seek);
-        }
-    }
+    m_drags->attach(m_plot);
+    m_drags->attach(m_timeline);
+    auto seekToCut = [this](int cut) { m_playback->seek(m_document->cuts()[size_t(cut)]); };
+    connect(m_plot, &SimilarityPlot::cutClicked, this, seekToCut);
+    connect(m_timeline, &TimelineWidget::cutClicked, this, seekToCut);
+    connect(m_plot, &SimilarityPlot::seekRequested, m_playback, &PlaybackController::seek);
+    connect(m_timeline, &TimelineWidget::seekRequested, m_playback, &PlaybackController::seek);
     connect(m_heatmap, &MsgHeatmap::seekRequested, m_playback, &PlaybackController::seek);
     connect(m_heatmap, &MsgHeatmap::hovered, this, [this](int i, int j, double value) {
         statusBar()->showMessage(tr("W(frame %1, frame %2) = %3").arg(i).arg(j).arg(value, 0, 'g', 4), 3000);
@@ -671,7 +676,6 @@ void MainWindow::installClip(std::shared_ptr<const Clip> clip, const QString& am
     m_clip = std::move(clip);
     m_clipPath = QFileInfo(amcPath).absoluteFilePath();
     m_projectPath.clear();
-    m_lastOutput.reset();
     m_firstResultForClip = true;
     m_keepDocumentOnNextResult = false;
     const Motion& motion = m_clip->motion;
@@ -681,11 +685,9 @@ void MainWindow::installClip(std::shared_ptr<const Clip> clip, const QString& am
     m_worker->setClip(m_clip);
     m_undo->clear();
     m_undo->setClean();
-    m_document->reset(first, last);
+    m_document->reset(first, last); // no run yet: clears the curve and the heatmap
     m_playback->setClip(first, last, motion.fps);
-    m_plot->setCurve({}, {});
     m_plot->setFrameRate(motion.fps);
-    m_heatmap->setGraph(nullptr, {});
     m_timeline->setFps(motion.fps);
     m_segmentModel->setFps(motion.fps);
     m_parameters->setSourceFps(motion.fps);
@@ -848,6 +850,11 @@ bool MainWindow::saveProjectDialog()
     return saveProject(path);
 }
 
+std::shared_ptr<const SegmentationOutput> MainWindow::lastOutput() const
+{
+    return m_document->run();
+}
+
 bool MainWindow::isModified() const
 {
     return m_clip && !m_undo->isClean();
@@ -947,11 +954,10 @@ void MainWindow::requestSegmentation()
 {
     if (!m_clip)
         return;
-    const quint64 jobId = m_worker->request(m_parameters->params());
-    m_jobLabel->setText(tr("Segmenting…"));
+    m_worker->request(m_parameters->params());
+    m_jobLabel->setBusy(true);
     m_progress->setValue(0);
     m_progress->show();
-    Q_UNUSED(jobId);
 }
 
 void MainWindow::applyOutput(const SegmentationOutput& output)
@@ -959,46 +965,66 @@ void MainWindow::applyOutput(const SegmentationOutput& output)
     if (output.jobId != m_worker->latestJobId())
         return; // a newer request exists; never show a stale result
     m_progress->hide();
-    m_lastOutput = output;
+    m_jobLabel->setBusy(false);
+    auto run = std::make_shared<const SegmentationOutput>(output);
     const SegmentationResult& result = output.result;
+    const CutState automatic = stateFromResult(result);
+    QString message = tr("Segmented into %n segment(s).", nullptr, result.segmentCount());
+    if (m_keepDocumentOnNextResult) {
+        // A project was just opened: its saved cuts stay, the run only refreshes the views.
+        m_keepDocumentOnNextResult = false;
+        m_document->setRun(run);
+    } else if (m_firstResultForClip) {
+        m_firstResultForClip = false;
+        m_document->setState(automatic);
+        m_document->setHandEdited(false);
+        m_document->setRun(run);
+    } else if (automatic.cuts == m_document->cuts() && automatic.labels == m_document->state().labels) {
+        m_document->setRun(run); // same cuts: nothing to undo, but the run shown is this one
+    } else if (!m_document->isHandEdited()
+               || m_dialogs->confirm(this, tr("Replace hand edits?"),
+                                     tr("The new automatic segmentation (%n segment(s)) would replace the cuts you edited by hand. "
+                                        "Replace them? (Undo brings them back.)", nullptr, result.segmentCount()))) {
+        // The run travels with its cuts, so undo brings back the parameters shown with them.
+        m_undo->push(new ReplaceCutsCommand(m_document, automatic, true,
+                                            tr("Automatic segmentation (σ %1, K %2)").arg(result.params.sigmaFrames, 0, 'f', 0).arg(result.params.k),
+                                            run));
+    } else {
+        // Declined: nothing of this run is shown (summary, status, export metadata).
+        message = tr("Kept your hand-edited cuts; press F5 to apply the automatic result later.");
+    }
+    statusBar()->showMessage(message, StatusTimeout);
+    emit segmentationApplied(output.jobId);
+}
+
+void MainWindow::showRun()
+{
+    const std::shared_ptr<const SegmentationOutput>& run = m_document->run();
+    if (!run) {
+        m_plot->setCurve({}, {});
+        m_heatmap->setGraph(nullptr, {});
+        m_parameters->clearRunSummary();
+        return;
+    }
     // w(k, k+1) is drawn at working frame k: one frame number per value.
-    std::vector<int> curveFrames = output.workingFrameNumbers;
-    curveFrames.resize(std::min(curveFrames.size(), output.neighbourSimilarity.size()));
-    std::vector<float> curve = output.neighbourSimilarity;
+    std::vector<int> curveFrames = run->workingFrameNumbers;
+    curveFrames.resize(std::min(curveFrames.size(), run->neighbourSimilarity.size()));
+    std::vector<float> curve = run->neighbourSimilarity;
     curve.resize(curveFrames.size());
     m_plot->setCurve(std::move(curve), std::move(curveFrames));
-    m_heatmap->setGraph(output.graph, output.workingFrameNumbers);
+    m_heatmap->setGraph(run->graph, run->workingFrameNumbers);
 
+    const SegmentationResult& result = run->result;
     QString status;
     if (result.status != SegmentationStatus::Ok)
         status = tr("Status: %1").arg(QString::fromUtf8(statusName(result.status)));
     for (const std::string& warning : result.warnings)
         status += (status.isEmpty() ? QString() : QStringLiteral("\n")) + QString::fromStdString(warning);
+    // The run's parameters: automatic sigma and K show the values chosen, and after an undo
+    // the panel describes the run on screen again (setParams starts no run).
+    m_parameters->setParams(result.params);
     m_parameters->showRunSummary(result.params, result.ncutValue, result.seconds, status);
-    m_jobLabel->setText(tr("%n segment(s) in %1 ms", nullptr, result.segmentCount()).arg(result.seconds * 1000.0, 0, 'f', 0));
-
-    const CutState automatic = stateFromResult(result);
-    if (m_keepDocumentOnNextResult) {
-        // A project was just opened: its saved cuts stay, the run only refreshes the views.
-        m_keepDocumentOnNextResult = false;
-    } else if (m_firstResultForClip) {
-        m_firstResultForClip = false;
-        m_document->setState(automatic);
-        m_document->setHandEdited(false);
-    } else if (!(automatic.cuts == m_document->cuts() && automatic.labels == m_document->state().labels)) {
-        bool replace = true;
-        if (m_document->isHandEdited())
-            replace = m_dialogs->confirm(this, tr("Replace hand edits?"),
-                                         tr("The new automatic segmentation (%n segment(s)) would replace the cuts you edited by hand. "
-                                            "Replace them? (Undo brings them back.)", nullptr, result.segmentCount()));
-        if (replace)
-            m_undo->push(new ReplaceCutsCommand(m_document, automatic, true,
-                                                tr("Automatic segmentation (σ %1, K %2)").arg(result.params.sigmaFrames, 0, 'f', 0).arg(result.params.k)));
-        else
-            statusBar()->showMessage(tr("Kept your hand-edited cuts; press F5 to apply the automatic result later."), StatusTimeout);
-    }
-    statusBar()->showMessage(tr("Segmented into %n segment(s).", nullptr, result.segmentCount()), StatusTimeout);
-    emit segmentationApplied(output.jobId);
+    updateKSuggestion();
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1136,34 +1162,6 @@ void MainWindow::renameCurrent()
     table->edit(index);
 }
 
-void MainWindow::beginCutDrag(int cutIndex)
-{
-    if (cutIndex < 0 || cutIndex >= int(m_document->cuts().size()))
-        return;
-    m_dragCut = cutIndex;
-    m_dragOrigin = m_document->cuts()[size_t(cutIndex)];
-}
-
-void MainWindow::dragCut(int cutIndex, int frame)
-{
-    if (cutIndex != m_dragCut)
-        beginCutDrag(cutIndex);
-    // Live feedback without undo entries; the whole drag becomes one command at the end.
-    m_document->moveCut(cutIndex, frame);
-}
-
-void MainWindow::finishCutDrag(int cutIndex, int oldFrame, int newFrame)
-{
-    if (cutIndex < 0 || cutIndex >= int(m_document->cuts().size()))
-        return;
-    const int origin = cutIndex == m_dragCut ? m_dragOrigin : oldFrame;
-    m_dragCut = -1;
-    m_document->moveCut(cutIndex, origin);
-    const int target = m_document->clampCut(cutIndex, newFrame);
-    if (target != origin)
-        m_undo->push(new MoveCutCommand(m_document, cutIndex, origin, target));
-}
-
 void MainWindow::updateActions()
 {
     const bool haveClip = m_clip != nullptr;
@@ -1195,8 +1193,10 @@ ExportRequest MainWindow::exportRequest(const QString& folder, bool selectedOnly
     if (selectedOnly)
         request.selected = m_segmentList->selectedSegments();
     if (m_clip) {
-        SegmentationResult result = m_lastOutput ? m_lastOutput->result : SegmentationResult{};
-        if (!m_lastOutput)
+        // The run behind the cuts on screen: never one whose cuts the user declined.
+        const auto& run = m_document->run();
+        SegmentationResult result = run ? run->result : SegmentationResult{};
+        if (!run)
             result.params = m_parameters->params();
         result.cuts = m_document->cuts();
         result.labels = m_document->state().labels;
@@ -1233,12 +1233,13 @@ void MainWindow::exportDialog()
 {
     if (!m_clip)
         return;
-    QSettings settings;
-    const QString folder = settings.value(QStringLiteral("export/folder"), QFileInfo(m_clipPath).absolutePath()).toString();
-    ExportDialog dialog(folder, m_document->segmentCount(), int(m_segmentList->selectedSegments().size()), this);
+    ExportDialog dialog(ExportFolder::suggestion(trialOf(m_clipPath)), m_document->segmentCount(),
+                        int(m_segmentList->selectedSegments().size()), this);
+    if (m_clip->format == ClipFormat::Bvh)
+        dialog.setAmcUnavailable(tr("A BVH skeleton cannot be written as an ASF: its joints' children may start anywhere."));
     if (dialog.exec() != QDialog::Accepted)
         return;
-    settings.setValue(QStringLiteral("export/folder"), dialog.folder());
+    ExportFolder::remember(dialog.folder());
     ExportRequest request = exportRequest(dialog.folder(), dialog.selectedOnly());
     request.amc = dialog.amc();
     request.bvh = dialog.bvh();

@@ -14,6 +14,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace motioncuts {
@@ -53,27 +54,35 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // A narrow pane puts fields under their labels; the check boxes span the whole row, so
+    // they line up whether their neighbours wrap or not.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     layout->addLayout(form);
 
     m_method = new QComboBox;
+    m_method->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon); // long names elide
+    m_method->setMinimumContentsLength(12);
     for (Method m : {Method::Spectral, Method::Exact, Method::Pca, Method::Ppca, Method::Gmm})
         m_method->addItem(methodLabel(m), int(m));
     m_method->setToolTip(tr("Segmentation method; the baselines ignore sigma"));
     form->addRow(tr("&Method:"), m_method);
 
     m_featureSet = new QComboBox;
+    m_featureSet->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_featureSet->setMinimumContentsLength(12);
     for (FeatureSet f : {FeatureSet::RootDistances, FeatureSet::JointAngles, FeatureSet::Quaternions, FeatureSet::Windowed})
         m_featureSet->addItem(featureLabel(f), int(f));
     form->addRow(tr("&Features:"), m_featureSet);
     m_refineCuts = new QCheckBox(tr("Refine cuts on per-frame poses"));
     m_refineCuts->setToolTip(tr("Windowed features: re-place each cut, within one window, by the normalized cut "
                                 "on per-frame joint rotations (the window blurs boundaries)"));
-    form->addRow(QString(), m_refineCuts);
+    form->addRow(m_refineCuts);
 
     m_workingFps = new QDoubleSpinBox;
     m_workingFps->setRange(5.0, 240.0);
     m_workingFps->setDecimals(0);
     m_workingFps->setSuffix(tr(" fps"));
+    m_workingFps->setKeyboardTracking(false); // "120" typed is one change, not 1, 12, 120
     m_workingFps->setToolTip(tr("The clip is resampled to this rate before segmenting (the paper uses 30 fps)"));
     m_fpsNote = new QLabel;
     m_fpsNote->setForegroundRole(QPalette::PlaceholderText);
@@ -103,7 +112,7 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     sigmaLabel->setBuddy(m_sigmaFrames);
     form->addRow(sigmaLabel, sigmaRow);
     m_autoSigma = new QCheckBox(tr("Choose sigma automatically"));
-    form->addRow(QString(), m_autoSigma);
+    form->addRow(m_autoSigma);
 
     m_k = new QSpinBox;
     m_k->setRange(1, 100);
@@ -111,7 +120,7 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     m_k->setToolTip(tr("Number of segments K"));
     form->addRow(tr("Segments &K:"), m_k);
     m_autoK = new QCheckBox(tr("Choose K automatically"));
-    form->addRow(QString(), m_autoK);
+    form->addRow(m_autoK);
 
     m_minSegment = new QDoubleSpinBox;
     m_minSegment->setRange(0.0, 60.0);
@@ -178,6 +187,11 @@ void ParameterPanel::showRunSummary(const SegmentationParams& used, double ncutV
     m_summary->setText(text);
 }
 
+void ParameterPanel::clearRunSummary()
+{
+    m_summary->clear();
+}
+
 void ParameterPanel::readWidgets()
 {
     if (m_updating)
@@ -188,6 +202,8 @@ void ParameterPanel::readWidgets()
     p.refineCuts = m_refineCuts->isChecked();
     p.workingFps = m_workingFps->value();
     p.sigmaFrames = m_sigmaFrames->value();
+    if (p.workingFps != m_params.workingFps) // keep sigma's seconds, not its frames
+        p.sigmaFrames = std::max(1.0, std::round(m_params.sigmaSeconds() * p.workingFps));
     p.autoSigma = m_autoSigma->isChecked();
     p.k = m_k->value();
     p.autoK = m_autoK->isChecked();
@@ -204,19 +220,25 @@ void ParameterPanel::readWidgets()
 
 void ParameterPanel::writeWidgets()
 {
+    // Setting an unchanged value would still rewrite the box's text and lose what the user
+    // is typing there when a result arrives.
+    auto set = [](auto* box, auto value) {
+        if (box->value() != value)
+            box->setValue(value);
+    };
     m_updating = true;
     m_method->setCurrentIndex(m_method->findData(int(m_params.method)));
     m_featureSet->setCurrentIndex(m_featureSet->findData(int(m_params.featureSet)));
     m_refineCuts->setChecked(m_params.refineCuts);
-    m_workingFps->setValue(m_params.workingFps);
+    set(m_workingFps, m_params.workingFps);
     m_fpsNote->setText(tr("source %1 fps").arg(m_sourceFps, 0, 'f', 0));
-    m_sigmaFrames->setValue(m_params.sigmaFrames);
-    m_sigmaSeconds->setValue(m_params.sigmaSeconds());
+    set(m_sigmaFrames, m_params.sigmaFrames);
+    set(m_sigmaSeconds, m_params.sigmaSeconds());
     m_sigmaFrames->setToolTip(tr("Sigma in working frames at %1 fps").arg(m_params.workingFps, 0, 'f', 0));
     m_autoSigma->setChecked(m_params.autoSigma);
-    m_k->setValue(m_params.k);
+    set(m_k, m_params.k);
     m_autoK->setChecked(m_params.autoK);
-    m_minSegment->setValue(m_params.minSegmentSeconds);
+    set(m_minSegment, m_params.minSegmentSeconds);
     m_updating = false;
     updateEnabled();
 }
