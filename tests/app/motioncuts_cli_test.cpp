@@ -248,6 +248,28 @@ TEST_F(CliTest, SegmentJsonCarriesEveryParameterAndTheNcut)
     EXPECT_EQ(run("segment " + quoted(test::demoDataDir() / "demo.amc") + " --out " + quoted(out)).exitCode, 1);
 }
 
+TEST_F(CliTest, BehavioursGroupSegmentsAndTheirCountCanBeForced)
+{
+    const std::string demo = quoted(test::demoDataDir() / "demo.amc");
+    auto labels = [&](const std::string& extra) {
+        const CliRun r = run("segment " + demo + " -k 6 -o - " + extra);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        std::set<std::string> distinct;
+        std::istringstream rows(r.out);
+        std::string row;
+        std::getline(rows, row); // header
+        while (std::getline(rows, row))
+            distinct.insert(row.substr(row.rfind(',') + 1));
+        return distinct;
+    };
+    EXPECT_EQ(labels("--behaviours 6").size(), 6u);
+    EXPECT_EQ(labels("--behaviours 1"), (std::set<std::string>{"behaviour0"}));
+    const auto automatic = labels("");
+    EXPECT_GE(automatic.size(), 1u);
+    EXPECT_LE(automatic.size(), 6u);
+    EXPECT_EQ(run("segment " + demo + " -o - --behaviours -1").exitCode, 2);
+}
+
 TEST_F(CliTest, SegmentRejectsBadUsageAndBadInput)
 {
     const std::string demo = quoted(test::demoDataDir() / "demo.amc");
