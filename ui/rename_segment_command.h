@@ -5,7 +5,8 @@
 
 namespace motioncuts {
 
-/// Renames one segment's label.
+/// Renames a segment's behaviour: every segment that carries its label (the segmentation's
+/// behaviour grouping, or the label an edit gave it) takes the new name, in one undo step.
 class RenameSegmentCommand : public CutStateCommand {
 public:
     RenameSegmentCommand(CutDocument* document, int segment, const QString& name);

@@ -13,6 +13,7 @@
 #include "ui/playback_controller.h"
 #include "ui/segment_exporter.h"
 #include "ui/segment_list_model.h"
+#include "ui/segment_list_view.h"
 #include "ui/segmentation_worker.h"
 #include "ui/similarity_plot.h"
 #include "ui/timeline_widget.h"
@@ -35,12 +36,14 @@
 #include <QApplication>
 #include <QSignalSpy>
 #include <QStatusBar>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 using namespace motioncuts;
@@ -546,6 +549,46 @@ TEST_F(MainWindowTest, DroppingABvhOpensItWithoutAskingForASkeletonAndAProjectKe
     EXPECT_EQ(restored.clip()->format, ClipFormat::Bvh);
     EXPECT_EQ(restored.document()->cuts(), cuts);
     EXPECT_TRUE(otherDialogs.questions.isEmpty() && otherDialogs.errors.isEmpty());
+}
+
+TEST_F(MainWindowTest, RenamingASegmentInTheListRenamesItsBehaviourEverywhereInOneUndoStep)
+{
+    {
+        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
+        MOTIONCUTS_REQUIRE_SHARED(path);
+    }
+    openClip8601(150, 7);
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    const CutState before = window->document()->state();
+    // 86_01's walks (segments 1, 3 and 5) share one behaviour label.
+    std::vector<int> walks;
+    for (int s = 0; s < before.segmentCount(); ++s)
+        if (before.labels[size_t(s)] == before.labels[0])
+            walks.push_back(s);
+    ASSERT_GE(walks.size(), 2u) << "the segmentation grouped no segments";
+
+    // Double-click the second walk's label, type a name, Enter: as a user renames.
+    QTableView* table = window->segmentList()->table();
+    const QRect cell = table->visualRect(window->segmentModel()->index(walks[1], SegmentListModel::LabelColumn));
+    // A click selects the row (and seeks there), the double-click opens the editor.
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
+    QWidget* editor = QApplication::focusWidget();
+    ASSERT_TRUE(editor && editor != table && table->isAncestorOf(editor)) << "no label editor opened";
+    QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(editor, QStringLiteral("walk"));
+    QTest::keyClick(editor, Qt::Key_Return);
+    QTest::qWait(50); // the delegate commits through a queued call
+
+    for (int s = 0; s < before.segmentCount(); ++s) {
+        const bool walk = std::find(walks.begin(), walks.end(), s) != walks.end();
+        EXPECT_EQ(window->document()->segmentName(s) == QStringLiteral("walk"), walk) << "segment " << s;
+    }
+    EXPECT_TRUE(window->isWindowModified());
+    // One Ctrl+Z gives every name back.
+    QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(window->document()->state().names, before.names);
 }
 
 TEST_F(MainWindowTest, EveryRedoKeyRedoesOnceThroughTheWindowsShortcuts)
