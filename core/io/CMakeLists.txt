@@ -12,6 +12,8 @@ motioncuts_core_library(io
     bvh_reader.cpp
     clip_loader.cpp
     ground_truth_reader.cpp
+    file_system.cpp
+    scoped_file_system.cpp
     atomic_file_writer.cpp
     asf_writer.cpp
     amc_writer.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/atomic_file_writer.h"
 
+#include "core/io/file_system.h"
+
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -19,7 +21,14 @@ constexpr size_t kBufferLimit = 1 << 16;
 
 std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
-std::string reasonFor(int error)
+std::runtime_error existsError(const std::filesystem::path& destination)
+{
+    return std::runtime_error(destination.string() + " exists; pass --force to overwrite");
+}
+
+} // namespace
+
+std::string AtomicFileWriter::reasonFor(int error)
 {
     switch (error) {
     case ENOSPC:
@@ -29,18 +38,19 @@ std::string reasonFor(int error)
         return "the file is too large for this file system or process limit";
     case EACCES:
     case EPERM:
-        return "permission denied (is the folder read-only?)";
+        return "permission denied";
     case EROFS:
-        return "the file system is read-only";
+        return "read-only file system";
+    case EIO:
+        return "input/output error (the disk or the network failed)";
     default:
         return std::strerror(error);
     }
 }
 
-} // namespace
-
 AtomicFileWriter::AtomicFileWriter(std::filesystem::path destination, bool overwrite)
     : m_destination(std::move(destination))
+    , m_fs(&FileSystem::current())
     , m_overwrite(overwrite)
 {
     if (m_destination.empty())
@@ -55,13 +65,13 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path destination, bool overw
     if (std::filesystem::is_directory(m_destination, ec))
         throw std::runtime_error("cannot write " + quoted(m_destination) + ": it is a folder");
     if (!m_overwrite && std::filesystem::exists(std::filesystem::symlink_status(m_destination, ec)))
-        throw std::runtime_error(m_destination.string() + " exists; pass --force to overwrite");
+        throw existsError(m_destination);
 
     // The temporary lives beside the destination so the final rename never crosses file systems.
     std::string pattern = (folder / ("." + m_destination.filename().string() + ".tmp-XXXXXX")).string();
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
-    m_fd = ::mkstemp(name.data());
+    m_fd = m_fs->mkstemp(name.data());
     if (m_fd < 0)
         throw std::runtime_error("cannot write " + quoted(m_destination) + ": " + reasonFor(errno));
     m_temporary = name.data();
@@ -78,11 +88,11 @@ AtomicFileWriter::~AtomicFileWriter()
 void AtomicFileWriter::discard() noexcept
 {
     if (m_fd >= 0) {
-        ::close(m_fd);
+        m_fs->close(m_fd);
         m_fd = -1;
     }
     if (!m_temporary.empty()) {
-        ::unlink(m_temporary.c_str());
+        m_fs->unlink(m_temporary.c_str());
         m_temporary.clear();
     }
 }
@@ -95,8 +105,8 @@ void AtomicFileWriter::fail(const std::string& what, int error)
 
 void AtomicFileWriter::write(std::string_view bytes)
 {
-    if (m_fd < 0 || m_committed)
-        throw std::logic_error("AtomicFileWriter::write after commit or failure");
+    if (m_fd < 0 || m_finished)
+        throw std::logic_error("AtomicFileWriter::write after finish, commit or failure");
     m_buffer.append(bytes);
     if (m_buffer.size() >= kBufferLimit)
         flushBuffer();
@@ -107,12 +117,14 @@ void AtomicFileWriter::flushBuffer()
     const char* data = m_buffer.data();
     size_t left = m_buffer.size();
     while (left > 0) {
-        const ssize_t written = ::write(m_fd, data, left);
+        const ssize_t written = m_fs->write(m_fd, data, left);
         if (written < 0) {
             if (errno == EINTR)
                 continue;
             fail("write failed", errno);
         }
+        // A short write is not an error (a full disk or a signal may cut one short); the
+        // next call then writes the rest or reports why it cannot.
         if (written == 0)
             fail("write failed", ENOSPC);
         data += written;
@@ -123,41 +135,53 @@ void AtomicFileWriter::flushBuffer()
 
 void AtomicFileWriter::commit()
 {
-    if (m_fd < 0 || m_committed)
-        throw std::logic_error("AtomicFileWriter::commit twice or after failure");
+    finish();
+    publish();
+}
+
+void AtomicFileWriter::finish()
+{
+    if (m_fd < 0 || m_finished)
+        throw std::logic_error("AtomicFileWriter::finish twice or after failure");
     flushBuffer();
     // Delayed-allocation file systems report a full disk only here, so both calls are checked.
-    if (::fsync(m_fd) != 0)
+    if (m_fs->fsync(m_fd) != 0)
         fail("fsync failed", errno);
     const int fd = m_fd;
     m_fd = -1;
-    if (::close(fd) != 0)
+    if (m_fs->close(fd) != 0)
         fail("close failed", errno);
+    m_finished = true;
+}
 
+void AtomicFileWriter::publish()
+{
+    if (!m_finished || m_committed || m_temporary.empty())
+        throw std::logic_error("AtomicFileWriter::publish before finish, twice or after failure");
     if (m_overwrite) {
-        if (::rename(m_temporary.c_str(), m_destination.c_str()) != 0)
+        if (m_fs->rename(m_temporary.c_str(), m_destination.c_str()) != 0)
             fail("rename failed", errno);
     } else {
         // link() refuses an existing destination atomically, so a file created meanwhile by
         // someone else is never clobbered.
-        if (::link(m_temporary.c_str(), m_destination.c_str()) != 0) {
+        if (m_fs->link(m_temporary.c_str(), m_destination.c_str()) != 0) {
             const int error = errno;
             if (error == EEXIST) {
                 discard();
-                throw std::runtime_error(m_destination.string() + " exists; pass --force to overwrite");
+                throw existsError(m_destination);
             }
             if (error != EPERM && error != ENOTSUP && error != EOPNOTSUPP && error != ENOSYS)
-                fail("link failed", error);
+                fail("rename failed", error);
             // File systems without hard links: fall back to a checked rename.
             std::error_code ec;
             if (std::filesystem::exists(m_destination, ec)) {
                 discard();
-                throw std::runtime_error(m_destination.string() + " exists; pass --force to overwrite");
+                throw existsError(m_destination);
             }
-            if (::rename(m_temporary.c_str(), m_destination.c_str()) != 0)
+            if (m_fs->rename(m_temporary.c_str(), m_destination.c_str()) != 0)
                 fail("rename failed", errno);
         } else {
-            ::unlink(m_temporary.c_str());
+            m_fs->unlink(m_temporary.c_str());
         }
     }
     m_temporary.clear();

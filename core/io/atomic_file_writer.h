@@ -7,14 +7,18 @@
 
 namespace motioncuts {
 
+class FileSystem;
+
 /// Writes one file so that readers only ever see the old file or the complete new one:
 /// the data goes to a temporary file in the destination folder, is flushed to disk
 /// (fsync) and then renamed over the destination by commit().
 ///
 /// Every failure (missing or read-only folder, full disk, a destination that already
-/// exists without `overwrite`) throws std::runtime_error naming the destination path, and
-/// leaves no temporary or half-written file behind. Destroying the writer without
-/// commit() discards the temporary file.
+/// exists without `overwrite`) throws std::runtime_error naming the destination path and the
+/// reason in plain words ("the disk is full", "permission denied", "read-only file system"),
+/// and leaves no temporary or half-written file behind. Destroying the writer without
+/// commit() discards the temporary file. System calls go through FileSystem::current(),
+/// taken once at construction.
 class AtomicFileWriter {
 public:
     /// Opens the temporary file. Throws std::runtime_error when the destination exists and
@@ -29,8 +33,19 @@ public:
     /// Appends bytes; buffered, so errors may also surface in a later write() or commit().
     void write(std::string_view bytes);
 
-    /// Flushes, fsyncs, closes and renames the temporary file onto the destination.
+    /// Flushes, fsyncs, closes and renames the temporary file onto the destination:
+    /// finish() then publish().
     void commit();
+
+    /// First half of commit(): the data is complete and on disk under the temporary name;
+    /// nothing is visible at the destination yet.
+    void finish();
+    /// Second half of commit(), after finish(): renames (or, without `overwrite`, links) the
+    /// temporary onto the destination. AtomicFileSet runs it for several files in turn.
+    void publish();
+
+    /// The plain-words reason for an errno value, as the messages give it.
+    static std::string reasonFor(int error);
 
     const std::filesystem::path& destination() const { return m_destination; }
 
@@ -45,8 +60,10 @@ private:
     std::filesystem::path m_destination;
     std::filesystem::path m_temporary;
     std::string m_buffer;
+    FileSystem* m_fs;
     int m_fd = -1;
     bool m_overwrite = false;
+    bool m_finished = false;
     bool m_committed = false;
 };
 

@@ -19,3 +19,6 @@ motioncuts_add_test(cuts_writer_test SOURCES cuts_writer_test.cpp LIBS motioncut
 motioncuts_add_test(amc_writer_test SOURCES amc_writer_test.cpp LIBS motioncuts::core_io)
 motioncuts_add_test(bvh_writer_test SOURCES bvh_writer_test.cpp LIBS motioncuts::core_io Eigen3::Eigen)
 motioncuts_add_test(demo_clip_test SOURCES demo_clip_test.cpp LIBS motioncuts::core_io)
+# Every writer above through every injected fault (core/io/file_system.h's seam).
+motioncuts_add_test(writer_faults_test SOURCES writer_faults_test.cpp LIBS motioncuts::core_io)
+motioncuts_add_test(scoped_file_system_test SOURCES scoped_file_system_test.cpp LIBS motioncuts::core_io)

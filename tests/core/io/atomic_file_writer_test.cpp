@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/atomic_file_writer.h"
 
+#include "core/io/scoped_file_system.h"
+#include "tests/support/faulty_file_system.h"
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -152,6 +155,43 @@ TEST_F(AtomicFileWriterTest, DestinationThatIsAFolderIsRejected)
     fs::create_directories(m_dir / "sub");
     EXPECT_THROW(AtomicFileWriter::writeFile(m_dir / "sub", "x", true), std::runtime_error);
     EXPECT_THROW(AtomicFileWriter::writeFile("", "x", true), std::invalid_argument);
+}
+
+// A file written in several calls (over the 64 KiB buffer each) through every fault,
+// including one at a later write: the old file stays, nothing else is left.
+TEST_F(AtomicFileWriterTest, StreamedFileSurvivesEveryFaultUntouched)
+{
+    using test::FaultyFileSystem;
+    const std::string chunk(70000, 'c');
+    for (const FaultyFileSystem::Case& fault : FaultyFileSystem::everyFault(3)) {
+        AtomicFileWriter::writeFile(m_dir / "a.txt", "old", true);
+        FaultyFileSystem faults(fault.faults);
+        {
+            ScopedFileSystem scope(faults);
+            try {
+                AtomicFileWriter writer(m_dir / "a.txt", true);
+                for (int i = 0; i < 5; ++i)
+                    writer.write(chunk);
+                writer.commit();
+                ADD_FAILURE() << fault.name << ": expected a failure";
+            } catch (const std::runtime_error& e) {
+                EXPECT_NE(std::string(e.what()).find((m_dir / "a.txt").string()), std::string::npos) << e.what();
+                EXPECT_NE(std::string(e.what()).find(fault.reason), std::string::npos) << fault.name << ": " << e.what();
+            }
+        }
+        EXPECT_GE(faults.injected(), 1) << fault.name;
+        EXPECT_TRUE(faults.liveTemporaries().empty()) << fault.name;
+        EXPECT_EQ(read(m_dir / "a.txt"), "old") << fault.name;
+        EXPECT_EQ(entries(), 1u) << fault.name;
+    }
+}
+
+TEST_F(AtomicFileWriterTest, ReasonsAreInPlainWords)
+{
+    EXPECT_EQ(AtomicFileWriter::reasonFor(ENOSPC), "the disk is full");
+    EXPECT_EQ(AtomicFileWriter::reasonFor(EDQUOT), "the disk is full");
+    EXPECT_EQ(AtomicFileWriter::reasonFor(EACCES), "permission denied");
+    EXPECT_EQ(AtomicFileWriter::reasonFor(EROFS), "read-only file system");
 }
 
 } // namespace
