@@ -21,3 +21,8 @@ target_compile_definitions(readme_examples_test PRIVATE MOTIONCUTS_CLI_PATH="$<T
 add_dependencies(readme_examples_test motioncuts-cli)
 # The tests are discovered from README.md when the binary is built: rebuild it when README.md changes.
 set_source_files_properties(readme_examples_test.cpp PROPERTIES OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+
+# export, segment and batch in-process through every injected write fault.
+motioncuts_add_test(cli_write_faults_test
+  SOURCES cli_write_faults_test.cpp
+  LIBS motioncuts::core_io motioncuts::cli_commands)
