@@ -6,11 +6,13 @@
 #include "terminal_progress.h"
 
 #include "core/io/amc_writer.h"
+#include "core/io/atomic_file_set.h"
 #include "core/io/bvh_writer.h"
 #include "core/skeleton/resampled_motion.h"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -107,6 +109,10 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     if (ec)
         throw std::runtime_error("cannot create output folder '" + folder.string() + "': " + ec.message());
 
+    // All or nothing: every file is written under a temporary name first and renamed only
+    // when all of them are complete, so a full disk never leaves half an export behind.
+    AtomicFileSet files(force);
+    std::vector<std::string> messages;
     TerminalProgress progress("export", err, TerminalProgress::stderrIsTerminal() && ranges.size() > 1);
     for (size_t i = 0; i < ranges.size(); ++i) {
         const auto [first, last] = ranges[i];
@@ -126,25 +132,28 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
         }
         const std::string frames = std::to_string(lastRow - firstRow + 1) + " frames at " + formatFps(written->motion.fps);
         if (format == "bvh") {
-            BvhWriter::write(target, *written, firstRow, lastRow, bvh);
-            progress.message("wrote " + target.string() + " (" + frames + ")", out);
+            files.add(target, BvhWriter::format(*written, firstRow, lastRow, bvh));
+            messages.push_back("wrote " + target.string() + " (" + frames + ")");
         } else {
             // The ASF keeps its own name, so exports of several ranges share one skeleton file and
             // findAsfFor("86_01_100-250.amc") finds "86.asf" again.
             const std::string base = target.stem().string();
             const fs::path asfTarget = folder / (clip.skeletonPath.empty() ? fs::path(base + ".asf") : fs::path(clip.skeletonPath).filename());
             // An identical skeleton already in the folder (an earlier export) is kept as it is.
-            const bool asfPresent = !clip.skeletonPath.empty() && fs::exists(asfTarget)
+            // (is_regular_file: a FIFO of that name would block the comparison forever.)
+            const bool asfPresent = !clip.skeletonPath.empty() && fs::is_regular_file(asfTarget)
                                     && (fs::equivalent(asfTarget, clip.skeletonPath, ec) || readBytes(asfTarget) == readBytes(clip.skeletonPath));
-            if (!asfPresent)
-                AmcWriter::copyAsf(asfTarget, clip, {force});
-            AmcWriter::write(target, *written, firstRow, lastRow, {force});
-            progress.message("wrote " + target.string() + " (" + frames + ") and "
-                                 + asfTarget.string(),
-                             out);
+            const std::vector<fs::path> added = files.destinations();
+            if (!asfPresent && std::find(added.begin(), added.end(), asfTarget) == added.end())
+                files.add(asfTarget, AmcWriter::asfText(clip));
+            files.add(target, AmcWriter::format(*written, firstRow, lastRow));
+            messages.push_back("wrote " + target.string() + " (" + frames + ") and " + asfTarget.string());
         }
         progress.update(double(i + 1) / double(ranges.size()));
     }
+    files.commit();
+    for (const std::string& message : messages)
+        progress.message(message, out);
     progress.finish();
     return ExitOk;
 }

@@ -15,6 +15,7 @@ motioncuts_core_library(io
     file_system.cpp
     scoped_file_system.cpp
     atomic_file_writer.cpp
+    atomic_file_set.cpp
     asf_writer.cpp
     amc_writer.cpp
     bvh_writer.cpp

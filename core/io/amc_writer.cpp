@@ -72,20 +72,23 @@ void AmcWriter::write(const std::filesystem::path& path, const Clip& clip, int f
     AtomicFileWriter::writeFile(path, text, options.overwrite);
 }
 
-void AmcWriter::copyAsf(const std::filesystem::path& asfDestination, const Clip& clip, const WriteOptions& options)
+std::string AmcWriter::asfText(const Clip& clip)
 {
     if (!clip.skeletonPath.empty()) {
         std::ifstream in(clip.skeletonPath, std::ios::binary);
         if (in) {
             std::ostringstream bytes;
             bytes << in.rdbuf();
-            if (in.good() || in.eof()) {
-                AtomicFileWriter::writeFile(asfDestination, bytes.str(), options.overwrite);
-                return;
-            }
+            if (in.good() || in.eof())
+                return bytes.str();
         }
     }
-    AsfWriter::write(asfDestination, clip.skeleton, options);
+    return AsfWriter::format(clip.skeleton);
+}
+
+void AmcWriter::copyAsf(const std::filesystem::path& asfDestination, const Clip& clip, const WriteOptions& options)
+{
+    AtomicFileWriter::writeFile(asfDestination, asfText(clip), options.overwrite);
 }
 
 } // namespace motioncuts

@@ -28,6 +28,8 @@ public:
     /// file can be read, otherwise an ASF written from clip.skeleton (AsfWriter).
     static void copyAsf(const std::filesystem::path& asfDestination, const Clip& clip,
                         const WriteOptions& options = {});
+    /// The bytes copyAsf writes.
+    static std::string asfText(const Clip& clip);
 };
 
 } // namespace motioncuts

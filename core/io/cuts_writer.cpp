@@ -43,8 +43,7 @@ std::string jsonQuoted(const std::string& text)
     return dumpJson(nlohmann::json(text));
 }
 
-void writeCutsCsv(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
-                  const WriteOptions& options)
+std::string formatCutsCsv(const std::vector<CutSegment>& segments)
 {
     checkSegments(segments);
     CsvWriter csv;
@@ -53,11 +52,16 @@ void writeCutsCsv(const std::filesystem::path& path, const std::vector<CutSegmen
         csv.add(s.firstFrame).add(s.lastFrame).add(s.label);
         csv.endRow();
     }
-    AtomicFileWriter::writeFile(path, csv.text(), options.overwrite);
+    return csv.text();
 }
 
-void writeCutsJson(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
-                   const JsonMetadata& metadata, const WriteOptions& options)
+void writeCutsCsv(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
+                  const WriteOptions& options)
+{
+    AtomicFileWriter::writeFile(path, formatCutsCsv(segments), options.overwrite);
+}
+
+std::string formatCutsJson(const std::vector<CutSegment>& segments, const JsonMetadata& metadata)
 {
     checkSegments(segments);
     // The layout (one metadata entry per line, one segment per line) is kept by hand so the
@@ -82,11 +86,16 @@ void writeCutsJson(const std::filesystem::path& path, const std::vector<CutSegme
                 + std::to_string(s.lastFrame) + ", \"label\": " + jsonQuoted(s.label) + "}";
     }
     text += segments.empty() ? "]\n}\n" : "\n  ]\n}\n";
-    AtomicFileWriter::writeFile(path, text, options.overwrite);
+    return text;
 }
 
-void writeAudacityLabels(const std::filesystem::path& path, const std::vector<CutSegment>& segments, double fps,
-                         const WriteOptions& options, int originFrame)
+void writeCutsJson(const std::filesystem::path& path, const std::vector<CutSegment>& segments,
+                   const JsonMetadata& metadata, const WriteOptions& options)
+{
+    AtomicFileWriter::writeFile(path, formatCutsJson(segments, metadata), options.overwrite);
+}
+
+std::string formatAudacityLabels(const std::vector<CutSegment>& segments, double fps, int originFrame)
 {
     if (!(fps > 0) || !std::isfinite(fps))
         throw std::invalid_argument("writeAudacityLabels: fps must be positive");
@@ -100,7 +109,13 @@ void writeAudacityLabels(const std::filesystem::path& path, const std::vector<Cu
         text += shortest((s.firstFrame - originFrame) / fps) + '\t' + shortest((s.lastFrame - originFrame + 1) / fps)
                 + '\t' + label + '\n';
     }
-    AtomicFileWriter::writeFile(path, text, options.overwrite);
+    return text;
+}
+
+void writeAudacityLabels(const std::filesystem::path& path, const std::vector<CutSegment>& segments, double fps,
+                         const WriteOptions& options, int originFrame)
+{
+    AtomicFileWriter::writeFile(path, formatAudacityLabels(segments, fps, originFrame), options.overwrite);
 }
 
 } // namespace motioncuts

@@ -21,4 +21,5 @@ motioncuts_add_test(bvh_writer_test SOURCES bvh_writer_test.cpp LIBS motioncuts:
 motioncuts_add_test(demo_clip_test SOURCES demo_clip_test.cpp LIBS motioncuts::core_io)
 # Every writer above through every injected fault (core/io/file_system.h's seam).
 motioncuts_add_test(writer_faults_test SOURCES writer_faults_test.cpp LIBS motioncuts::core_io)
+motioncuts_add_test(atomic_file_set_test SOURCES atomic_file_set_test.cpp LIBS motioncuts::core_io)
 motioncuts_add_test(scoped_file_system_test SOURCES scoped_file_system_test.cpp LIBS motioncuts::core_io)
