@@ -32,9 +32,9 @@ struct ExportRequest {
 
 /// Outcome of an export.
 struct ExportReport {
-    QStringList written;  ///< absolute paths
-    QStringList errors;   ///< one sentence per file that failed, naming it
-    bool cancelled = false;
+    QStringList written;  ///< absolute paths; empty unless the whole export succeeded
+    QStringList errors;   ///< the failure (file and reason) that stopped the export, if any
+    bool cancelled = false; ///< cancelled before the end: nothing was written
 };
 
 } // namespace motioncuts

@@ -541,13 +541,11 @@ void MainWindow::connectParts()
     // Export.
     connect(m_exporter, &SegmentExporter::finished, this, [this](const ExportReport& report) {
         if (report.cancelled)
-            statusBar()->showMessage(tr("Export cancelled after %n file(s).", nullptr, int(report.written.size())), StatusTimeout);
+            statusBar()->showMessage(tr("Export cancelled; no file was written."), StatusTimeout);
         else if (report.errors.isEmpty())
             statusBar()->showMessage(tr("Exported %n file(s).", nullptr, int(report.written.size())), StatusTimeout);
         if (!report.errors.isEmpty())
-            showError(tr("Export incomplete"),
-                      tr("%n file(s) could not be written; the others were.", nullptr, int(report.errors.size())),
-                      report.errors.join(QLatin1Char('\n')));
+            showError(tr("Export failed"), tr("Nothing was exported: %1").arg(report.errors.join(QLatin1Char('\n'))));
         emit exportFinished(report);
     });
 }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "ui/project_file.h"
 
+#include "core/io/atomic_file_writer.h"
 #include "core/io/parse_error.h"
+#include "core/io/text_file.h"
 
 #include <QDir>
 #include <QFile>
@@ -9,9 +11,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cmath>
+#include <filesystem>
+#include <string_view>
 #include <stdexcept>
 
 namespace motioncuts {
@@ -64,17 +67,18 @@ void ProjectFile::save(const QString& path) const
         root[QStringLiteral("ground_truth")] = groundTruthPath;
     root[QStringLiteral("tolerance_seconds")] = toleranceSeconds;
 
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw std::runtime_error(QStringLiteral("cannot write %1: %2").arg(path, file.errorString()).toStdString());
-    file.write(QJsonDocument(root).toJson(QJsonDocument::Indented));
-    if (!file.commit())
-        throw std::runtime_error(QStringLiteral("cannot write %1: %2").arg(path, file.errorString()).toStdString());
+    // Through the core's writer (not QSaveFile) so a save fails the way every export does,
+    // names the reason in plain words, and goes through the same fault-injection seam.
+    const QByteArray json = QJsonDocument(root).toJson(QJsonDocument::Indented);
+    AtomicFileWriter::writeFile(std::filesystem::path(QFile::encodeName(path).toStdString()),
+                                std::string_view(json.constData(), size_t(json.size())), /*overwrite=*/true);
 }
 
 ProjectFile ProjectFile::load(const QString& path)
 {
     const std::string stdPath = path.toStdString();
+    // A FIFO would block open() until a writer appears; a folder is no project either.
+    TextFile::requireRegularFile(QFile::encodeName(path).toStdString());
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         throw ParseError(stdPath, 0, 0, "cannot open project: " + file.errorString().toStdString());

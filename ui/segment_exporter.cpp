@@ -2,15 +2,18 @@
 #include "ui/segment_exporter.h"
 
 #include "core/io/amc_writer.h"
+#include "core/io/atomic_file_set.h"
 #include "core/io/bvh_writer.h"
 #include "core/io/cuts_writer.h"
 
 #include <QDir>
+#include <QFile>
 #include <QMetaObject>
 #include <QRegularExpression>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <exception>
+#include <filesystem>
 
 namespace motioncuts {
 
@@ -93,60 +96,73 @@ ExportReport SegmentExporter::run(const ExportRequest& request, const std::funct
     }
     const Clip& clip = *request.clip;
     const QDir dir(request.folder);
-    const WriteOptions options{request.overwrite};
     const QString base = sanitised(request.baseName);
     const std::vector<int> indices = motionIndices(request);
     const int total = int(indices.size()) * ((request.amc ? 1 : 0) + (request.bvh ? 1 : 0)) + (request.amc ? 1 : 0)
-        + (request.cutsCsv ? 1 : 0) + (request.cutsJson ? 1 : 0) + (request.audacity ? 1 : 0);
+        + (request.cutsCsv ? 1 : 0) + (request.cutsJson ? 1 : 0) + (request.audacity ? 1 : 0) + 1; // + the renames
     int done = 0;
 
-    // Writes one file, recording success or the reason it failed; false when cancelled.
-    auto attempt = [&](const QString& path, const std::function<void(const std::filesystem::path&)>& write) {
-        if (progress && !progress(done, total)) {
-            report.cancelled = true;
+    // All or nothing: every file is written under a temporary name, then all are renamed;
+    // a failure (or a cancel) anywhere leaves the folder as it was.
+    AtomicFileSet files(request.overwrite);
+    QStringList planned;
+    QString current;
+    // Writes one file's text under its temporary name; false when cancelled.
+    auto add = [&](const QString& name, const std::function<std::string()>& text) {
+        if (progress && !progress(done, total))
             return false;
-        }
-        try {
-            write(std::filesystem::path(path.toStdString()));
-            report.written << path;
-        } catch (const std::exception& error) {
-            report.errors << QObject::tr("%1: %2").arg(QDir::toNativeSeparators(path), QString::fromStdString(error.what()));
-        }
+        current = dir.absoluteFilePath(name);
+        files.add(std::filesystem::path(QFile::encodeName(current).toStdString()), text());
+        planned << current;
         ++done;
         return true;
     };
-
-    for (int i : indices) {
-        const CutSegment& segment = request.segments[size_t(i)];
-        const int firstRow = segment.firstFrame - clip.motion.firstFrame;
-        const int lastRow = segment.lastFrame - clip.motion.firstFrame;
-        const QString label = QString::fromStdString(segment.label);
-        if (request.amc && !attempt(dir.absoluteFilePath(segmentFileName(request.baseName, i, label, QStringLiteral("amc"))),
-                                    [&](const auto& path) { AmcWriter::write(path, clip, firstRow, lastRow, options); }))
+    auto writeAll = [&] {
+        for (int i : indices) {
+            const CutSegment& segment = request.segments[size_t(i)];
+            const int firstRow = segment.firstFrame - clip.motion.firstFrame;
+            const int lastRow = segment.lastFrame - clip.motion.firstFrame;
+            const QString label = QString::fromStdString(segment.label);
+            if (request.amc && !add(segmentFileName(request.baseName, i, label, QStringLiteral("amc")),
+                                    [&] { return AmcWriter::format(clip, firstRow, lastRow); }))
+                return false;
+            if (request.bvh && !add(segmentFileName(request.baseName, i, label, QStringLiteral("bvh")),
+                                    [&] { return BvhWriter::format(clip, firstRow, lastRow); }))
+                return false;
+        }
+        if (request.amc && !add(asfName(request.baseName), [&] { return AmcWriter::asfText(clip); }))
+            return false;
+        if (request.cutsCsv && !add(base + QStringLiteral("_cuts.csv"), [&] { return formatCutsCsv(request.segments); }))
+            return false;
+        if (request.cutsJson && !add(base + QStringLiteral("_cuts.json"),
+                                     [&] { return formatCutsJson(request.segments, request.jsonMetadata); }))
+            return false;
+        if (request.audacity && !add(base + QStringLiteral("_labels.txt"), [&] {
+                return formatAudacityLabels(request.segments, clip.motion.fps, clip.motion.firstFrame);
+            }))
+            return false;
+        if (progress && !progress(done, total))
+            return false;
+        current.clear(); // the writer's messages name the file a rename failed on
+        files.commit();
+        return true;
+    };
+    try {
+        if (!writeAll()) {
+            report.cancelled = true;
             return report;
-        if (request.bvh && !attempt(dir.absoluteFilePath(segmentFileName(request.baseName, i, label, QStringLiteral("bvh"))),
-                                    [&](const auto& path) {
-                                        BvhWriteOptions bvh;
-                                        bvh.overwrite = request.overwrite;
-                                        BvhWriter::write(path, clip, firstRow, lastRow, bvh);
-                                    }))
-            return report;
+        }
+    } catch (const std::exception& error) {
+        const QString what = QString::fromStdString(error.what());
+        // The writers name the file in their messages; a refused format does not.
+        report.errors << (current.isEmpty() || what.contains(current)
+                              ? what
+                              : QObject::tr("%1: %2").arg(QDir::toNativeSeparators(current), what));
+        return report;
     }
-    if (request.amc && !attempt(dir.absoluteFilePath(asfName(request.baseName)),
-                                [&](const auto& path) { AmcWriter::copyAsf(path, clip, options); }))
-        return report;
-    if (request.cutsCsv && !attempt(dir.absoluteFilePath(base + QStringLiteral("_cuts.csv")),
-                                    [&](const auto& path) { writeCutsCsv(path, request.segments, options); }))
-        return report;
-    if (request.cutsJson && !attempt(dir.absoluteFilePath(base + QStringLiteral("_cuts.json")),
-                                     [&](const auto& path) { writeCutsJson(path, request.segments, request.jsonMetadata, options); }))
-        return report;
-    if (request.audacity && !attempt(dir.absoluteFilePath(base + QStringLiteral("_labels.txt")), [&](const auto& path) {
-            writeAudacityLabels(path, request.segments, clip.motion.fps, options, clip.motion.firstFrame);
-        }))
-        return report;
+    report.written = planned;
     if (progress)
-        progress(done, total);
+        progress(total, total);
     return report;
 }
 

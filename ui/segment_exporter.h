@@ -12,8 +12,9 @@
 namespace motioncuts {
 
 /// Writes segments and cut lists (ExportRequest) on a background thread with progress and
-/// cancel. Each file is written atomically; a failing file is reported and the others are
-/// still written. This is the only place the UI calls the core writers.
+/// cancel. The export is all or nothing (AtomicFileSet): when a file fails, or the user
+/// cancels, no file of it is left and the one error names the file and the reason. This is
+/// the only place the UI calls the core writers.
 class SegmentExporter : public QObject {
     Q_OBJECT
 public:

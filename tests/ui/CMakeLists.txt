@@ -34,6 +34,8 @@ motioncuts_add_ui_test(ui_segment_list_model_test SOURCES segment_list_model_tes
 motioncuts_add_ui_test(ui_cut_editing_test SOURCES cut_editing_test.cpp)
 motioncuts_add_ui_test(ui_segmentation_worker_test SOURCES segmentation_worker_test.cpp)
 motioncuts_add_ui_test(ui_clip_load_worker_test SOURCES clip_load_worker_test.cpp)
+motioncuts_add_ui_test(ui_segment_exporter_test SOURCES segment_exporter_test.cpp)
+motioncuts_add_ui_test(ui_project_file_test SOURCES project_file_test.cpp)
 motioncuts_add_ui_test(ui_main_window_test NEEDS_DISPLAY SOURCES main_window_test.cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views/CMakeLists.txt)

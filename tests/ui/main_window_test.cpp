@@ -5,6 +5,8 @@
 #include "core/engine/segmentation_engine.h"
 #include "core/io/clip_loader.h"
 #include "core/io/ground_truth_reader.h"
+#include "core/io/scoped_file_system.h"
+#include "tests/support/faulty_file_system.h"
 #include "tests/support/shared_data.h"
 #include "ui/clip_load_worker.h"
 #include "ui/cut_document.h"
@@ -330,6 +332,45 @@ TEST_F(MainWindowTest, ExportWritesFilesTheReadersAccept)
     EXPECT_FALSE(window->startExport(window->exportRequest(dir.path(), false)));
     EXPECT_EQ(dialogs.questions.size(), 1);
     EXPECT_EQ(std::filesystem::last_write_time(amc.toStdString()), modified);
+}
+
+// A full disk during export and a read-only file system during save: the user is told which
+// file failed and why, and nothing half-written is left.
+TEST_F(MainWindowTest, WriteFailuresAreShownWithFileAndReason)
+{
+    SegmentationParams params = window->params();
+    params.k = 4;
+    window->parameterPanel()->setParams(params);
+    QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+    ASSERT_TRUE(window->openClip(QString::fromStdString((test::demoDataDir() / "demo.amc").string())));
+    ASSERT_TRUE(applied.wait(120000));
+
+    QTemporaryDir dir;
+    using test::FaultyFileSystem;
+    FaultyFileSystem fullDisk({{FaultyFileSystem::Step::Write, ENOSPC, 3, /*sticky=*/true}});
+    {
+        ScopedFileSystem scope(fullDisk); // the export's worker thread writes through it too
+        QSignalSpy finished(window.get(), &MainWindow::exportFinished);
+        ASSERT_TRUE(window->startExport(window->exportRequest(dir.path(), false)));
+        ASSERT_TRUE(finished.wait(120000));
+    }
+    EXPECT_GE(fullDisk.injected(), 1);
+    ASSERT_EQ(dialogs.errors.size(), 1);
+    EXPECT_TRUE(dialogs.errors[0].contains(QStringLiteral("Nothing was exported"))) << dialogs.errors[0].toStdString();
+    EXPECT_TRUE(dialogs.errors[0].contains(dir.path())) << dialogs.errors[0].toStdString();
+    EXPECT_TRUE(dialogs.errors[0].contains(QStringLiteral("the disk is full"))) << dialogs.errors[0].toStdString();
+    EXPECT_TRUE(QDir(dir.path()).isEmpty(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot));
+
+    const QString project = dir.filePath(QStringLiteral("session.mcproj"));
+    FaultyFileSystem readOnly({{FaultyFileSystem::Step::Open, EROFS}});
+    {
+        ScopedFileSystem scope(readOnly);
+        EXPECT_FALSE(window->saveProject(project));
+    }
+    ASSERT_EQ(dialogs.errors.size(), 2);
+    EXPECT_TRUE(dialogs.errors[1].contains(project)) << dialogs.errors[1].toStdString();
+    EXPECT_TRUE(dialogs.errors[1].contains(QStringLiteral("read-only file system"))) << dialogs.errors[1].toStdString();
+    EXPECT_FALSE(QFile::exists(project));
 }
 
 TEST_F(MainWindowTest, ProjectSaveAndRestoreRoundTrip)
