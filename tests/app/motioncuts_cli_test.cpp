@@ -790,5 +790,48 @@ TEST_F(CliTest, BatchShardSummariesConcatenateIntoOneCsv)
     EXPECT_EQ(clips, (std::set<std::string>{"take0/demo.amc", "take1/demo.amc", "take2/demo.amc"}));
 }
 
+// Reading from awkward places: clear errors naming the file and what was expected, at once.
+TEST_F(CliTest, AFolderAFifoOrATruncatedClipExitsWithOneAtOnce)
+{
+    fs::create_directories(m_dir / "takes.amc");
+    const CliRun folder = run("info " + quoted(m_dir / "takes.amc"));
+    EXPECT_EQ(folder.exitCode, 1);
+    EXPECT_CONTAINS(folder.err, (m_dir / "takes.amc").string());
+    EXPECT_CONTAINS(folder.err, "is a directory, not a file");
+
+    ASSERT_EQ(::mkfifo((m_dir / "pipe.amc").c_str(), 0600), 0);
+    const CliRun fifo = run("segment " + quoted(m_dir / "pipe.amc") + " -o " + quoted(m_dir / "cuts.csv"));
+    EXPECT_EQ(fifo.exitCode, 1);
+    EXPECT_CONTAINS(fifo.err, (m_dir / "pipe.amc").string());
+    EXPECT_CONTAINS(fifo.err, "named pipe (FIFO)");
+    EXPECT_FALSE(fs::exists(m_dir / "cuts.csv"));
+
+    const std::string demo = readBytes(test::demoDataDir() / "demo.amc");
+    fs::copy_file(test::demoDataDir() / "demo.asf", m_dir / "86.asf");
+    std::ofstream(m_dir / "86_01.amc", std::ios::binary) << demo.substr(0, demo.find("lfemur", demo.size() / 2) + 7);
+    const CliRun truncated = run("info " + quoted(m_dir / "86_01.amc"));
+    EXPECT_EQ(truncated.exitCode, 1);
+    EXPECT_CONTAINS(truncated.err, (m_dir / "86_01.amc").string() + ":");
+    EXPECT_CONTAINS(truncated.err, "expected 3");
+}
+
+TEST_F(CliTest, PathsWithSpacesAndNonAsciiCharactersWorkEverywhere)
+{
+    const fs::path folder = m_dir / "Prises de vue été" / "東京 take";
+    fs::create_directories(folder);
+    fs::copy_file(test::demoDataDir() / "demo.asf", folder / "sujet ü.asf");
+    fs::copy_file(test::demoDataDir() / "demo.amc", folder / "sujet ü_01.amc");
+    const fs::path clip = folder / "sujet ü_01.amc";
+    EXPECT_EQ(run("info " + quoted(clip)).exitCode, 0);
+    const fs::path out = m_dir / "sortie ñ";
+    const CliRun exported = run("export " + quoted(clip) + " --range 1:240 --out " + quoted(out));
+    ASSERT_EQ(exported.exitCode, 0) << exported.err;
+    EXPECT_EQ(loadClip((out / "sujet ü_01_1-240.amc").string()).motion.frameCount(), 240);
+    EXPECT_TRUE(fs::exists(out / "sujet ü.asf"));
+    const CliRun cuts = run("segment " + quoted(clip) + " --k 4 -o " + quoted(out / "coupes ü.json"));
+    ASSERT_EQ(cuts.exitCode, 0) << cuts.err;
+    EXPECT_TRUE(fs::exists(out / "coupes ü.json"));
+}
+
 } // namespace
 } // namespace motioncuts

@@ -7,10 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
+
+#include <sys/stat.h>
 
 using namespace motioncuts;
 using motioncuts::test::TempDir;
@@ -190,6 +193,105 @@ TEST(ClipLoader, EveryCmuAmcReadsWithItsAsfAndHasTheReadmeFrameCount)
     }
     EXPECT_EQ(listed, int(readme.size()));
     EXPECT_EQ(files, int(readme.size()) + 30);
+}
+
+// --- reading from awkward places ------------------------------------------------------------
+
+/// The demo clip copied into `folder` as `<stem>_01.amc` with `<stem>.asf`.
+std::string copyDemo(const std::filesystem::path& folder, const std::string& stem)
+{
+    std::filesystem::create_directories(folder);
+    std::filesystem::copy_file(test::demoDataDir() / "demo.asf", folder / (stem + ".asf"));
+    std::filesystem::copy_file(test::demoDataDir() / "demo.amc", folder / (stem + "_01.amc"));
+    return (folder / (stem + "_01.amc")).string();
+}
+
+TEST(ClipLoader, PathsWithSpacesAndNonAsciiCharactersLoadWithTheirAsf)
+{
+    TempDir dir;
+    const std::string amc = copyDemo(dir.path() / "Prises de vue été" / "東京 take", "sujet ü");
+    const Clip clip = loadClip(amc);
+    EXPECT_EQ(clip.skeletonPath, (dir.path() / "Prises de vue été" / "東京 take" / "sujet ü.asf").string());
+    EXPECT_EQ(clip.motion.frameCount(), loadClip((test::demoDataDir() / "demo.amc").string()).motion.frameCount());
+}
+
+TEST(ClipLoader, AClipInAReadOnlyFolderReads)
+{
+    TempDir dir;
+    const std::string amc = copyDemo(dir.path() / "archive", "86");
+    namespace fs = std::filesystem;
+    fs::permissions(dir.path() / "archive", fs::perms::owner_read | fs::perms::owner_exec);
+    fs::permissions(amc, fs::perms::owner_read);
+    const Clip clip = loadClip(amc);
+    EXPECT_GT(clip.motion.frameCount(), 0);
+    fs::permissions(dir.path() / "archive", fs::perms::owner_all); // so TempDir can remove it
+}
+
+// A FIFO named like the skeleton is no ASF (reading it could block forever): not picked up
+// beside the clip, and refused when named explicitly.
+TEST(ClipLoader, AnAsfThatIsAFifoIsRefusedWithoutBlocking)
+{
+    TempDir dir;
+    std::filesystem::copy_file(test::demoDataDir() / "demo.amc", dir.path() / "86_01.amc");
+    const std::string fifo = (dir.path() / "86.asf").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    try {
+        loadClip((dir.path() / "86_01.amc").string());
+        FAIL() << "a FIFO was read as an ASF";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.path(), (dir.path() / "86_01.amc").string());
+        EXPECT_NE(e.message().find("no ASF found"), std::string::npos) << e.what();
+    }
+    try {
+        loadClip((dir.path() / "86_01.amc").string(), fifo);
+        FAIL() << "a FIFO was read as an ASF";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.path(), fifo);
+        EXPECT_NE(e.message().find("named pipe (FIFO)"), std::string::npos) << e.what();
+    }
+}
+
+// A clip cut off in the middle of a line (a copy that did not finish, a full disk on the
+// writer's side) is refused with the file, the line and what was expected there.
+TEST(ClipLoader, AClipTruncatedMidLineNamesTheLineAndWhatIsMissing)
+{
+    const std::string full = test::readAll(test::demoDataDir() / "demo.amc");
+    TempDir dir;
+    std::filesystem::copy_file(test::demoDataDir() / "demo.asf", dir.path() / "86.asf");
+    for (const double fraction : {0.001, 0.1, 0.37, 0.5, 0.93, 0.9999}) {
+        size_t cut = size_t(double(full.size()) * fraction);
+        // Inside a bone line, after its name: some of its values are missing.
+        while (full[cut] != ' ')
+            ++cut;
+        cut += 1;
+        const int line = int(std::count(full.begin(), full.begin() + std::ptrdiff_t(cut), '\n')) + 1;
+        const std::string amc = dir.write("86_01.amc", full.substr(0, cut));
+        try {
+            loadClip(amc);
+            ADD_FAILURE() << "truncated at byte " << cut << " was accepted";
+        } catch (const ParseError& e) {
+            EXPECT_EQ(e.path(), amc);
+            EXPECT_EQ(e.line(), line) << e.what();
+            EXPECT_NE(e.message().find("expected"), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(ClipLoader, ABvhTruncatedInItsMotionNamesTheFrameThatIsShort)
+{
+    TempDir dir;
+    const std::string bvh = fixtureText("bvh/figure_cm.bvh");
+    ASSERT_FALSE(bvh.empty());
+    const size_t motion = bvh.find("MOTION");
+    ASSERT_NE(motion, std::string::npos);
+    const std::string path = dir.write("cut off.bvh", bvh.substr(0, bvh.size() - 8));
+    try {
+        loadClip(path, ClipLoadOptions{});
+        FAIL() << "a truncated BVH was accepted";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.path(), path);
+        EXPECT_GT(e.line(), 0) << e.what();
+    }
 }
 
 } // namespace
