@@ -467,7 +467,9 @@ FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const 
         reduceDimension(features, options.reducedEnergy, options.maxReducedDimension);
     features.fps = fps;
     features.sourceRows = rows;
-    reportProgress(progress, 1.0);
+    // Honoured like every other report: a stop asked for here must not let the caller go on
+    // into its next stage (the engine would report progress again after being told to stop).
+    checkCancelled(progress, 1.0);
     return features;
 }
 
