@@ -9,3 +9,6 @@ motioncuts_add_test(paper_targets_test SOURCES paper_targets_test.cpp
   LIBS motioncuts::core_engine motioncuts::core_eval motioncuts::core_io)
 motioncuts_add_test(format_neutral_segmentation_test SOURCES format_neutral_segmentation_test.cpp
   LIBS motioncuts::core_engine motioncuts::core_io)
+# Real threads on the engine; the tsan preset runs it under ThreadSanitizer.
+motioncuts_add_test(engine_concurrency_test SOURCES engine_concurrency_test.cpp
+  LIBS motioncuts::core_engine motioncuts::core_io PROPERTIES LABELS concurrency)
