@@ -12,7 +12,10 @@ motioncuts_core_library(io
     bvh_reader.cpp
     clip_loader.cpp
     ground_truth_reader.cpp
+    file_system.cpp
+    scoped_file_system.cpp
     atomic_file_writer.cpp
+    atomic_file_set.cpp
     asf_writer.cpp
     amc_writer.cpp
     bvh_writer.cpp
