@@ -9,7 +9,6 @@
 #include "core/eval/cut_evaluation.h"
 #include "core/eval/sample_summary.h"
 #include "core/eval/splice_catalogue.h"
-#include "core/io/clip_loader.h"
 #include "core/segment/behaviour_labels.h"
 #include "core/segment/exact_ncut.h"
 
@@ -317,20 +316,6 @@ std::vector<Row> tableRows(const EvaluateSplicesOptions& options)
     return rows;
 }
 
-/// Loads a catalogue's clips and its splicer.
-BehaviourSplicer splicerFor(const SpliceCatalogue& catalogue, const BehaviourSpliceOptions& options)
-{
-    std::vector<Clip> clips;
-    std::vector<std::string> behaviours;
-    for (const CatalogueClip& entry : catalogue.clips) {
-        ClipLoadOptions load;
-        load.skeletonPath = entry.skeletonPath;
-        clips.push_back(loadClip(entry.motionPath, load));
-        behaviours.push_back(entry.behaviour);
-    }
-    return BehaviourSplicer(std::move(clips), std::move(behaviours), options);
-}
-
 } // namespace
 
 EvaluateSplicesOptions::EvaluateSplicesOptions()
@@ -360,7 +345,7 @@ int runEvaluateSplices(const EvaluateSplicesOptions& options, std::ostream& out)
     Table all(options.tolerances.size());
     for (size_t setIndex = 0; setIndex < options.catalogues.size(); ++setIndex) {
         const SpliceCatalogue catalogue = SpliceCatalogue::read(options.catalogues[setIndex], options.root);
-        const BehaviourSplicer splicer = splicerFor(catalogue, spliceOptions);
+        const BehaviourSplicer splicer = BehaviourSplicer::fromCatalogue(catalogue, spliceOptions);
         out << "== " << catalogue.name << ": " << splicer.clipCount() << " clips of " << splicer.behaviourCount()
             << " behaviours\n";
         if (!splicer.canSplice()) {

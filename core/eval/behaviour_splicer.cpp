@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/eval/behaviour_splicer.h"
 
+#include "core/io/clip_loader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -69,6 +71,19 @@ BehaviourSplicer::BehaviourSplicer(std::vector<Clip> clips, std::vector<std::str
     for (size_t p = 0; p < m_pools.size(); ++p)
         if (int(m_pools[p].behaviours.size()) >= options.minBehaviours)
             m_eligiblePools.push_back(p);
+}
+
+BehaviourSplicer BehaviourSplicer::fromCatalogue(const SpliceCatalogue& catalogue, BehaviourSpliceOptions options)
+{
+    std::vector<Clip> clips;
+    std::vector<std::string> behaviours;
+    for (const CatalogueClip& entry : catalogue.clips) {
+        ClipLoadOptions load;
+        load.skeletonPath = entry.skeletonPath;
+        clips.push_back(loadClip(entry.motionPath, load));
+        behaviours.push_back(entry.behaviour);
+    }
+    return BehaviourSplicer(std::move(clips), std::move(behaviours), options);
 }
 
 int BehaviourSplicer::behaviourCount() const

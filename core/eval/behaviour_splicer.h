@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/eval/splice_builder.h"
+#include "core/eval/splice_catalogue.h"
 #include "core/io/ground_truth.h"
 #include "core/skeleton/clip.h"
 
@@ -40,6 +41,8 @@ class BehaviourSplicer {
 public:
     /// `behaviours[i]` names what `clips[i]` shows. Clips too short for the blend are left out.
     BehaviourSplicer(std::vector<Clip> clips, std::vector<std::string> behaviours, BehaviourSpliceOptions options = {});
+    /// Reads every clip a catalogue lists (throws the readers' ParseError).
+    static BehaviourSplicer fromCatalogue(const SpliceCatalogue& catalogue, BehaviourSpliceOptions options = {});
 
     /// False when no pool has enough behaviours; next() then throws std::invalid_argument.
     bool canSplice() const { return !m_eligiblePools.empty(); }

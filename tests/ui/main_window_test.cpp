@@ -8,6 +8,8 @@
 #include "core/io/scoped_file_system.h"
 #include "tests/support/faulty_file_system.h"
 #include "tests/support/shared_data.h"
+#include "tests/ui/editor_window_fixture.h"
+#include "tests/ui/recording_dialogs.h"
 #include "ui/clip_load_worker.h"
 #include "ui/cut_document.h"
 #include "ui/ground_truth_panel.h"
@@ -52,51 +54,15 @@ using namespace motioncuts;
 
 namespace {
 
-/// Answers every question without blocking and remembers what was asked.
-class RecordingDialogs : public UserDialogs {
-public:
-    QStringList errors;
-    QStringList questions;
-    bool answer = true;
-    QString nextFile;
-
-    void showError(QWidget*, const QString& title, const QString& text, const QString& details) override
-    {
-        errors << title + QLatin1Char('\n') + text + QLatin1Char('\n') + details;
-    }
-    void showInformation(QWidget*, const QString&, const QString&) override {}
-    bool confirm(QWidget*, const QString& title, const QString&) override
-    {
-        questions << title;
-        return answer;
-    }
-    SaveChoice askSaveChanges(QWidget*, const QString& text) override
-    {
-        questions << text;
-        return SaveChoice::Discard;
-    }
-    QString openFileName(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
-    QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
-};
+using motioncuts::test::RecordingDialogs;
 
 QString shared(const char* relative)
 {
     return QString::fromStdString(motioncuts::test::sharedFile(relative).string());
 }
 
-class MainWindowTest : public ::testing::Test {
+class MainWindowTest : public motioncuts::test::EditorWindowFixture {
 protected:
-    void SetUp() override
-    {
-        MainWindow::Options options;
-        options.restoreSettings = false;
-        options.dialogs = &dialogs;
-        window = std::make_unique<MainWindow>(options);
-        window->resize(1280, 900);
-        window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
-    }
-
     /// Opens 86_01 with the given params and waits until its cuts are on screen.
     void openClip8601(double sigma, int k)
     {
@@ -123,9 +89,6 @@ protected:
         SegmentationEngine engine(window->clip());
         return engine.run(params).cuts;
     }
-
-    RecordingDialogs dialogs;
-    std::unique_ptr<MainWindow> window;
 };
 
 } // namespace

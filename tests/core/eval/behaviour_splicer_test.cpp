@@ -18,16 +18,8 @@ const std::filesystem::path kCatalogues = test::testDataDir().parent_path() / "b
 
 BehaviourSplicer splicerOf(const std::string& name, BehaviourSpliceOptions options)
 {
-    const SpliceCatalogue catalogue = SpliceCatalogue::read((kCatalogues / (name + ".csv")).string(), test::sharedDataDir().string());
-    std::vector<Clip> clips;
-    std::vector<std::string> behaviours;
-    for (const CatalogueClip& c : catalogue.clips) {
-        ClipLoadOptions load;
-        load.skeletonPath = c.skeletonPath;
-        clips.push_back(loadClip(c.motionPath, load));
-        behaviours.push_back(c.behaviour);
-    }
-    return BehaviourSplicer(std::move(clips), std::move(behaviours), options);
+    return BehaviourSplicer::fromCatalogue(
+        SpliceCatalogue::read((kCatalogues / (name + ".csv")).string(), test::sharedDataDir().string()), options);
 }
 
 TEST(BehaviourSplicer, RunsOfDifferentBehavioursWithCutsOnlyWhereTheBehaviourChanges)
