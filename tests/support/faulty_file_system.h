@@ -5,7 +5,9 @@
 
 #include "core/io/file_system.h"
 
+#include <cctype>
 #include <cerrno>
+#include <cstddef>
 #include <map>
 #include <mutex>
 #include <set>
@@ -215,5 +217,17 @@ private:
     int m_injected = 0;
     mutable std::mutex m_mutex;
 };
+
+/// A gtest parameter name for fault case `fault` of everyFault(), new file or overwrite,
+/// after `prefix` (e.g. a writer's name): letters, digits and underscores only.
+inline std::string faultCaseName(std::size_t fault, bool overwrite, const std::string& prefix = {})
+{
+    std::string name = (prefix.empty() ? std::string() : prefix + "_") + FaultyFileSystem::everyFault()[fault].name
+        + (overwrite ? "_Overwrite" : "_New");
+    for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch)))
+            ch = '_';
+    return name;
+}
 
 } // namespace motioncuts::test

@@ -166,14 +166,7 @@ TEST_P(AtomicFileSetFaultTest, LeavesTheFolderAsItWas)
 INSTANTIATE_TEST_SUITE_P(EveryFault, AtomicFileSetFaultTest,
                          ::testing::Combine(::testing::Range(size_t(0), FaultyFileSystem::everyFault().size()),
                                             ::testing::Bool()),
-                         [](const auto& param) {
-                             std::string name = FaultyFileSystem::everyFault()[std::get<0>(param.param)].name
-                                                + (std::get<1>(param.param) ? "_Overwrite" : "_New");
-                             for (char& ch : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch)))
-                                     ch = '_';
-                             return name;
-                         });
+                         [](const auto& param) { return test::faultCaseName(std::get<0>(param.param), std::get<1>(param.param)); });
 
 } // namespace
 } // namespace motioncuts

@@ -122,13 +122,8 @@ INSTANTIATE_TEST_SUITE_P(EveryWriterAndFault, WriterFaultsTest,
                                             ::testing::Range(size_t(0), FaultyFileSystem::everyFault().size()),
                                             ::testing::Bool()),
                          [](const ::testing::TestParamInfo<Param>& param) {
-                             std::string name = std::string(writers()[std::get<0>(param.param)].name) + "_"
-                                                + FaultyFileSystem::everyFault()[std::get<1>(param.param)].name
-                                                + (std::get<2>(param.param) ? "_Overwrite" : "_New");
-                             for (char& ch : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch)))
-                                     ch = '_';
-                             return name;
+                             return test::faultCaseName(std::get<1>(param.param), std::get<2>(param.param),
+                                                        writers()[std::get<0>(param.param)].name);
                          });
 
 } // namespace
