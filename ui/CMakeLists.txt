@@ -1,67 +1,65 @@
 # SPDX-License-Identifier: MIT
 # The whole editor is a library (as in Tiled): app/motioncuts/main.cpp only starts it, and the
-# GUI tests link this library instead of recompiling app sources.
+# GUI tests link this library instead of recompiling app sources. Its rooms:
+#   session/  the document the window is a view of: clip, cuts, parameters, ground truth, undo
+#   views/    widgets that draw the session (plot, heatmap, skeleton, timeline, segment list)
+#   panels/   the parameter and ground-truth panes
+#   dialogs/  modal questions and file pickers
+#   workers/  background jobs: segmentation, clip reading, export
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 
-# View widgets (similarity plot, MSG heatmap, skeleton playback) belong to the views engineer;
-# they are listed here so there is one library, and views.cmake may add their resources.
-set(MOTIONCUTS_UI_VIEW_SOURCES
-    segment_overlay.h
-    segment_palette.h segment_palette.cpp
-    colour_map.h colour_map.cpp
-    heatmap_image.h heatmap_image.cpp
-    similarity_plot.h similarity_plot.cpp
-    msg_heatmap.h msg_heatmap.cpp
-    orbit_camera.h orbit_camera.cpp
-    skeleton_view.h skeleton_view.cpp)
-set(MOTIONCUTS_UI_VIEW_FILES "")
-foreach(file IN LISTS MOTIONCUTS_UI_VIEW_SOURCES)
-  # Tolerate a view file that has not landed yet, so the editor half can still configure.
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
-    list(APPEND MOTIONCUTS_UI_VIEW_FILES ${file})
-  endif()
-endforeach()
-
 add_library(motioncuts_ui STATIC
-    ${MOTIONCUTS_UI_VIEW_FILES}
     metatypes.h metatypes.cpp
-    segmentation_output.h
-    segmentation_worker.h segmentation_worker.cpp
-    clip_load_worker.h clip_load_worker.cpp
-    cut_document.h cut_document.cpp
-    cut_state.h
-    cut_state_command.h cut_state_command.cpp
-    move_cut_command.h move_cut_command.cpp
-    cut_drag_controller.h cut_drag_controller.cpp
-    segment_count_label.h segment_count_label.cpp
-    spin_box_focus_guard.h spin_box_focus_guard.cpp
-    pane_scroll_area.h pane_scroll_area.cpp
-    add_cut_command.h add_cut_command.cpp
-    remove_cut_command.h remove_cut_command.cpp
-    merge_segments_command.h merge_segments_command.cpp
-    rename_segment_command.h rename_segment_command.cpp
-    replace_cuts_command.h replace_cuts_command.cpp
-    playback_controller.h playback_controller.cpp
-    timeline_widget.h timeline_widget.cpp
-    parameter_panel.h parameter_panel.cpp
-    segment_list_model.h segment_list_model.cpp
-    segment_list_view.h segment_list_view.cpp
-    ground_truth_panel.h ground_truth_panel.cpp
-    export_request.h
-    segment_exporter.h segment_exporter.cpp
-    export_dialog.h export_dialog.cpp
-    export_folder.h export_folder.cpp
-    project_file.h project_file.cpp
-    recent_files.h recent_files.cpp
-    error_dialog.h error_dialog.cpp
-    user_dialogs.h user_dialogs.cpp
-    console_dialogs.h console_dialogs.cpp
     data_paths.h data_paths.cpp
-    screenshot_runner.h screenshot_runner.cpp
-    response_benchmark.h response_benchmark.cpp
+    recent_files.h recent_files.cpp
+    editor_actions.h editor_actions.cpp
     main_window.h main_window.cpp
-    ${PROJECT_SOURCE_DIR}/resources/motioncuts.qrc)
+
+    session/editor_session.h session/editor_session.cpp
+    session/cut_state.h session/cut_state.cpp
+    session/cut_document.h session/cut_document.cpp
+    session/cut_state_command.h session/cut_state_command.cpp
+    session/project_file.h session/project_file.cpp
+
+    views/segment_overlay.h
+    views/segment_palette.h views/segment_palette.cpp
+    views/colour_map.h views/colour_map.cpp
+    views/heatmap_image.h views/heatmap_image.cpp
+    views/similarity_plot.h views/similarity_plot.cpp
+    views/msg_heatmap.h views/msg_heatmap.cpp
+    views/orbit_camera.h views/orbit_camera.cpp
+    views/skeleton_view.h views/skeleton_view.cpp
+    views/skeleton_gl_widget.h views/skeleton_gl_widget.cpp
+    views/timeline_widget.h views/timeline_widget.cpp
+    views/segment_list_model.h views/segment_list_model.cpp
+    views/segment_list_view.h views/segment_list_view.cpp
+    views/segment_count_label.h views/segment_count_label.cpp
+    views/pane_scroll_area.h views/pane_scroll_area.cpp
+    views/cut_handle_drag.h views/cut_handle_drag.cpp
+    views/cut_drag_controller.h views/cut_drag_controller.cpp
+    views/playback_controller.h views/playback_controller.cpp
+    views/transport_bar.h views/transport_bar.cpp
+    views/spin_box_focus_guard.h views/spin_box_focus_guard.cpp
+
+    panels/parameter_panel.h panels/parameter_panel.cpp
+    panels/ground_truth_panel.h panels/ground_truth_panel.cpp
+
+    dialogs/user_dialogs.h dialogs/user_dialogs.cpp
+    dialogs/console_dialogs.h dialogs/console_dialogs.cpp
+    dialogs/error_dialog.h dialogs/error_dialog.cpp
+    dialogs/export_dialog.h dialogs/export_dialog.cpp
+    dialogs/export_folder.h dialogs/export_folder.cpp
+
+    workers/newest_job.h
+    workers/segmentation_output.h
+    workers/segmentation_worker.h workers/segmentation_worker.cpp
+    workers/clip_load_worker.h workers/clip_load_worker.cpp
+    workers/export_request.h
+    workers/segment_exporter.h workers/segment_exporter.cpp
+
+    ${PROJECT_SOURCE_DIR}/resources/motioncuts.qrc
+    ${PROJECT_SOURCE_DIR}/resources/shaders.qrc)
 add_library(motioncuts::ui ALIAS motioncuts_ui)
 target_include_directories(motioncuts_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(motioncuts_ui PRIVATE
@@ -70,5 +68,3 @@ target_compile_definitions(motioncuts_ui PRIVATE
 target_link_libraries(motioncuts_ui
     PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent motioncuts::core
     PRIVATE motioncuts::warnings)
-
-include(views.cmake OPTIONAL)

@@ -7,7 +7,7 @@
 #include "core/engine/segmentation_params.h"
 #include "core/engine/segmentation_result.h"
 #include "core/skeleton/clip.h"
-#include "ui/segmentation_output.h"
+#include "ui/workers/segmentation_output.h"
 
 #include <QMetaType>
 

@@ -2,12 +2,13 @@
 // motioncuts [CLIP.amc | CLIP.bvh | PROJECT.mcproj] [--sigma S] [--k K] [--gt FILE]
 //            [--screenshot FILE] [--benchmark-response [--repeat N]]
 
-#include "ui/console_dialogs.h"
+#include "ui/dialogs/console_dialogs.h"
 #include "ui/data_paths.h"
 #include "ui/main_window.h"
-#include "ui/parameter_panel.h"
-#include "ui/response_benchmark.h"
-#include "ui/screenshot_runner.h"
+#include "ui/session/editor_session.h"
+#include "ui/panels/parameter_panel.h"
+#include "app/motioncuts/response_benchmark.h"
+#include "app/motioncuts/screenshot_runner.h"
 
 #include <QApplication>
 #include <QByteArray>
@@ -92,7 +93,7 @@ int main(int argc, char* argv[])
             QTextStream(stderr) << "motioncuts: the demo clip data/demo.amc was not found\n";
     }
 
-    motioncuts::SegmentationParams params = window.params();
+    motioncuts::SegmentationParams params = window.session()->params();
     bool ok = true;
     if (parser.isSet(sigma))
         params.sigmaFrames = parser.value(sigma).toDouble(&ok);
@@ -115,14 +116,14 @@ int main(int argc, char* argv[])
     window.show();
 
     // Parameters before the clip, so the first run already uses them.
-    window.parameterPanel()->setParams(params);
+    window.session()->setParams(params);
     // openAny() only starts reading a clip (it opens on a worker); the screenshot runner
     // waits for clipOpened and the first segmentation, or captures a failed open.
     bool opened = false;
     if (!file.isEmpty())
-        opened = window.openAny(file);
+        opened = window.session()->openAny(file);
     if (!truth.isEmpty())
-        window.openGroundTruth(truth);
+        window.session()->openGroundTruth(truth);
     if (!opened && runner)
         QTimer::singleShot(500, runner, &motioncuts::ScreenshotRunner::captureAndQuit);
     else if (!opened && parser.isSet(benchmark))

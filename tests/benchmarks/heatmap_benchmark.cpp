@@ -4,8 +4,8 @@
 // BM_HeatmapImageBuild: downsample + colour (once per graph or scale change).
 // BM_MsgHeatmapPaint: one full repaint of the widget into a QImage (cached image + overlays).
 #include "core/graph/banded_matrix.h"
-#include "ui/heatmap_image.h"
-#include "ui/msg_heatmap.h"
+#include "ui/views/heatmap_image.h"
+#include "ui/views/msg_heatmap.h"
 
 #include <QApplication>
 #include <QImage>

@@ -7,6 +7,8 @@
 #include "tests/support/shared_data.h"
 #include "tests/ui/recording_dialogs.h"
 #include "ui/main_window.h"
+#include "ui/session/editor_session.h"
+#include "ui/workers/segmentation_output.h"
 
 #include <QAbstractSpinBox>
 #include <QSignalSpy>
@@ -34,8 +36,8 @@ protected:
     /// Opens data/demo.amc and waits until its cuts are on screen, then activates the window.
     void openDemo()
     {
-        QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
-        ASSERT_TRUE(window->openClip(demoClip()));
+        QSignalSpy applied(window->session(), &EditorSession::segmentationApplied);
+        ASSERT_TRUE(window->session()->openClip(demoClip()));
         ASSERT_TRUE(applied.wait(120000));
         window->activateWindow();
         ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
@@ -65,7 +67,7 @@ protected:
     /// Waits for the next segmentation result to be applied (or declined).
     bool waitForRun()
     {
-        QSignalSpy applied(window.get(), &MainWindow::segmentationApplied);
+        QSignalSpy applied(window->session(), &EditorSession::segmentationApplied);
         return applied.wait(120000);
     }
 

@@ -3,8 +3,8 @@
 // another or is squeezed below what it needs (the frame counter stays readable), and height
 // beyond that goes to the skeleton view, not the similarity plot.
 #include "tests/ui/editor_window_fixture.h"
-#include "ui/similarity_plot.h"
-#include "ui/skeleton_view.h"
+#include "ui/views/similarity_plot.h"
+#include "ui/views/skeleton_view.h"
 
 #include <QDockWidget>
 #include <QLabel>

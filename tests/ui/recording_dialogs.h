@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "ui/user_dialogs.h"
+#include "ui/dialogs/user_dialogs.h"
 
 #include <QStringList>
 
@@ -14,6 +14,7 @@ public:
     QStringList questions;
     bool answer = true;
     QString nextFile;
+    SaveChoice saveChoice = SaveChoice::Discard;
 
     void showError(QWidget*, const QString& title, const QString& text, const QString& details) override
     {
@@ -28,7 +29,7 @@ public:
     SaveChoice askSaveChanges(QWidget*, const QString& text) override
     {
         questions << text;
-        return SaveChoice::Discard;
+        return saveChoice;
     }
     QString openFileName(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
     QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }

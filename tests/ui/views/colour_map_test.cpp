@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "ui/colour_map.h"
-#include "ui/segment_palette.h"
+#include "ui/views/colour_map.h"
+#include "ui/views/segment_palette.h"
 
 #include <QColor>
 

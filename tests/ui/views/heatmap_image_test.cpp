@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "ui/heatmap_image.h"
+#include "ui/views/heatmap_image.h"
 
 #include "core/graph/banded_matrix.h"
 

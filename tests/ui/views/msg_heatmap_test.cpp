@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "ui/msg_heatmap.h"
+#include "ui/views/msg_heatmap.h"
 
 #include "core/graph/banded_matrix.h"
 #include "mouse_helpers.h"
-#include "ui/segment_palette.h"
+#include "ui/views/segment_palette.h"
 
 #include <QSignalSpy>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "ui/orbit_camera.h"
+#include "ui/views/orbit_camera.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "ui/similarity_plot.h"
+#include "ui/views/similarity_plot.h"
 
 #include "mouse_helpers.h"
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // SkeletonView with real OpenGL 3.3 core: run under xvfb-run (Mesa llvmpipe).
-#include "ui/skeleton_view.h"
+#include "ui/views/skeleton_view.h"
 
 #include "synthetic_clip.h"
 #include "tests/support/shared_data.h"
-#include "ui/orbit_camera.h"
-#include "ui/segment_palette.h"
+#include "ui/views/orbit_camera.h"
+#include "ui/views/segment_palette.h"
 
 #include <QApplication>
 #include <QTest>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The no-OpenGL path of SkeletonView (runs offscreen, no GL needed).
-#include "ui/skeleton_view.h"
+#include "ui/views/skeleton_view.h"
 
 #include "synthetic_clip.h"
 

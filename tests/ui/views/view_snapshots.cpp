@@ -8,9 +8,9 @@
 #include "core/io/clip_loader.h"
 #include "core/skeleton/forward_kinematics.h"
 #include "synthetic_clip.h"
-#include "ui/msg_heatmap.h"
-#include "ui/similarity_plot.h"
-#include "ui/skeleton_view.h"
+#include "ui/views/msg_heatmap.h"
+#include "ui/views/similarity_plot.h"
+#include "ui/views/skeleton_view.h"
 
 #include <QApplication>
 #include <QDir>

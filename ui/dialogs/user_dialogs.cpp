@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "ui/dialogs/user_dialogs.h"
+
+#include <QFileDialog>
+#include <QMessageBox>
+
+namespace motioncuts {
+
+void UserDialogs::showError(QWidget* parent, const QString& title, const QString& text, const QString& details)
+{
+    QMessageBox box(QMessageBox::Warning, title, text, QMessageBox::Ok, parent);
+    if (!details.isEmpty())
+        box.setDetailedText(details);
+    box.exec();
+}
+
+void UserDialogs::showInformation(QWidget* parent, const QString& title, const QString& text)
+{
+    QMessageBox::information(parent, title, text);
+}
+
+bool UserDialogs::confirm(QWidget* parent, const QString& title, const QString& text)
+{
+    return QMessageBox::question(parent, title, text, QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
+}
+
+UserDialogs::SaveChoice UserDialogs::askSaveChanges(QWidget* parent, const QString& text)
+{
+    const auto answer = QMessageBox::warning(parent, QObject::tr("Unsaved changes"), text,
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    return answer == QMessageBox::Save ? SaveChoice::Save : answer == QMessageBox::Discard ? SaveChoice::Discard : SaveChoice::Cancel;
+}
+
+QString UserDialogs::openFileName(QWidget* parent, const QString& title, const QString& directory, const QString& filter)
+{
+    return QFileDialog::getOpenFileName(parent, title, directory, filter);
+}
+
+QString UserDialogs::saveFileName(QWidget* parent, const QString& title, const QString& suggestion, const QString& filter)
+{
+    return QFileDialog::getSaveFileName(parent, title, suggestion, filter);
+}
+
+} // namespace motioncuts

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "ui/session/cut_state.h"
+
+#include <QUndoCommand>
+
+#include <memory>
+
+namespace motioncuts {
+
+class CutDocument;
+struct SegmentationOutput;
+
+/// The one undo step of cut editing: the document's state before and after an edit (a
+/// CutState transform), the run shown with each, and the "hand edited" flag before it.
+///
+/// Hand edits keep the run on screen and mark the document hand edited; an automatic
+/// result installs its run and clears the flag, so undo brings back the earlier cuts with
+/// the run (and parameters) they came from. Steps of one gesture (a mouse drag pushes one
+/// per frame it crosses) merge into one; a gesture that ends where it began leaves none.
+class CutStateCommand : public QUndoCommand {
+public:
+    static constexpr int GestureId = 0x4d43; // 'MC'
+
+    struct Options {
+        /// An automatic segmentation: installs `run`, clears the hand-edited flag.
+        bool automatic = false;
+        std::shared_ptr<const SegmentationOutput> run;
+        /// Non-zero: merges with the next command of the same gesture.
+        int gesture = 0;
+    };
+
+    /// Captures the document's current state as "before"; a hand edit of its own step.
+    CutStateCommand(CutDocument* document, CutState after, const QString& text);
+    CutStateCommand(CutDocument* document, CutState after, const QString& text, Options options);
+
+    void redo() override;
+    void undo() override;
+    int id() const override { return m_gesture != 0 ? GestureId : -1; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+    const CutState& after() const { return m_after; }
+
+private:
+    CutDocument* m_document;
+    CutState m_before;
+    CutState m_after;
+    std::shared_ptr<const SegmentationOutput> m_runBefore;
+    std::shared_ptr<const SegmentationOutput> m_runAfter;
+    bool m_wasHandEdited;
+    bool m_handEditedAfter;
+    int m_gesture;
+};
+
+} // namespace motioncuts
