@@ -72,3 +72,9 @@ target_link_libraries(motioncuts_ui
     PRIVATE motioncuts::warnings)
 
 include(views.cmake OPTIONAL)
+
+# Crash recovery (issue 15): the recovery store and the autosave timer.
+target_sources(motioncuts_ui PRIVATE
+    session/recoverable_session.h
+    session/recovery_store.h session/recovery_store.cpp
+    session/autosave_timer.h session/autosave_timer.cpp)

@@ -47,3 +47,13 @@ motioncuts_add_ui_test(ui_export_dialog_test NEEDS_DISPLAY SOURCES export_dialog
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views/CMakeLists.txt)
   add_subdirectory(views)
 endif()
+
+# Crash recovery. The store test starts recovery_store_helper, a second process that opens or
+# claims a slot and waits to be killed, so orphans and lock contention are real.
+add_executable(recovery_store_helper session/recovery_store_helper.cpp)
+target_link_libraries(recovery_store_helper PRIVATE motioncuts::ui motioncuts::warnings)
+motioncuts_add_ui_test(ui_recovery_store_test SOURCES session/recovery_store_test.cpp)
+target_compile_definitions(ui_recovery_store_test PRIVATE
+    MOTIONCUTS_RECOVERY_HELPER="$<TARGET_FILE:recovery_store_helper>")
+add_dependencies(ui_recovery_store_test recovery_store_helper)
+motioncuts_add_ui_test(ui_autosave_timer_test SOURCES session/autosave_timer_test.cpp)
