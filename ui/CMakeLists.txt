@@ -73,8 +73,9 @@ target_link_libraries(motioncuts_ui
 
 include(views.cmake OPTIONAL)
 
-# Crash recovery (issue 15): the recovery store and the autosave timer.
+# Crash recovery (issue 15): the recovery store, the autosave timer and the start-up dialog.
 target_sources(motioncuts_ui PRIVATE
     session/recoverable_session.h
     session/recovery_store.h session/recovery_store.cpp
-    session/autosave_timer.h session/autosave_timer.cpp)
+    session/autosave_timer.h session/autosave_timer.cpp
+    dialogs/recovery_dialog.h dialogs/recovery_dialog.cpp)

@@ -57,3 +57,4 @@ target_compile_definitions(ui_recovery_store_test PRIVATE
     MOTIONCUTS_RECOVERY_HELPER="$<TARGET_FILE:recovery_store_helper>")
 add_dependencies(ui_recovery_store_test recovery_store_helper)
 motioncuts_add_ui_test(ui_autosave_timer_test SOURCES session/autosave_timer_test.cpp)
+motioncuts_add_ui_test(ui_recovery_dialog_test SOURCES dialogs/recovery_dialog_test.cpp)
