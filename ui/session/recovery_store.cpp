@@ -65,8 +65,9 @@ void requireSlotId(const QString& id)
 std::unique_ptr<QLockFile> makeLock(const QString& folder, const QString& id)
 {
     auto lock = std::make_unique<QLockFile>(slotFile(folder, id, LockSuffix));
-    // Qt's default also calls a lock stale after 30 s, which would hand a live editor's
-    // session to the next one started; only a dead owner may make it stale.
+    // Qt's default also calls a lock stale once it is 30 s old; then only the owner's flock()
+    // (not on every file system) would keep a live editor's session from the next one.
+    // Only a dead owner may make it stale.
     lock->setStaleLockTime(0);
     return lock;
 }

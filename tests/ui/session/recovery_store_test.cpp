@@ -135,6 +135,13 @@ TEST(RecoveryStore, TwoLiveStoresInOneFolderAreNoOrphansToEachOther)
     EXPECT_FALSE(RecoveryStore::discardOrphan(dir.path(), second.id())) << "a live slot is not deleted";
     EXPECT_TRUE(QFileInfo::exists(second.projectPath()));
 
+    // An editor left open all day: its lock is old, but its process is alive.
+    QFile lock(dir.filePath(second.id() + ".lock"));
+    ASSERT_TRUE(lock.open(QIODevice::ReadWrite));
+    ASSERT_TRUE(lock.setFileTime(QDateTime::currentDateTime().addSecs(-8 * 3600), QFileDevice::FileModificationTime));
+    lock.close();
+    EXPECT_TRUE(RecoveryStore::orphans(dir.path()).isEmpty()) << "an old lock of a live editor is not stale";
+
     const QString firstId = first->id();
     first.reset();
     const QList<RecoverableSession> orphans = RecoveryStore::orphans(dir.path());
