@@ -6,6 +6,7 @@
 #   panels/   the parameter and ground-truth panes
 #   dialogs/  modal questions and file pickers
 #   workers/  background jobs: segmentation, clip reading, export
+#   library/  a folder of clips segmented in the background, its behaviours and export
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 
@@ -21,6 +22,10 @@ add_library(motioncuts_ui STATIC
     session/cut_document.h session/cut_document.cpp
     session/cut_state_command.h session/cut_state_command.cpp
     session/project_file.h session/project_file.cpp
+    session/recoverable_session.h
+    session/recovery_store.h session/recovery_store.cpp
+    session/autosave_timer.h session/autosave_timer.cpp
+    session/session_recovery.h session/session_recovery.cpp
 
     views/segment_overlay.h
     views/segment_palette.h views/segment_palette.cpp
@@ -42,6 +47,14 @@ add_library(motioncuts_ui STATIC
     views/transport_bar.h views/transport_bar.cpp
     views/spin_box_focus_guard.h views/spin_box_focus_guard.cpp
 
+    library/library_document.h library/library_document.cpp
+    library/library_model.h library/library_model.cpp
+    library/library_filter_model.h library/library_filter_model.cpp
+    library/behaviour_model.h library/behaviour_model.cpp
+    library/library_pane.h library/library_pane.cpp
+    library/library_link.h library/library_link.cpp
+    library/library_workflow.h library/library_workflow.cpp
+
     panels/parameter_panel.h panels/parameter_panel.cpp
     panels/ground_truth_panel.h panels/ground_truth_panel.cpp
 
@@ -50,6 +63,8 @@ add_library(motioncuts_ui STATIC
     dialogs/error_dialog.h dialogs/error_dialog.cpp
     dialogs/export_dialog.h dialogs/export_dialog.cpp
     dialogs/export_folder.h dialogs/export_folder.cpp
+    dialogs/recovery_dialog.h dialogs/recovery_dialog.cpp
+    dialogs/library_export_dialog.h dialogs/library_export_dialog.cpp
 
     workers/newest_job.h
     workers/segmentation_output.h

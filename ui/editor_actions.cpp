@@ -6,11 +6,11 @@
 #include <QMainWindow>
 #include <QMenuBar>
 #include <QToolBar>
-#include <QUndoStack>
+#include <QUndoGroup>
 
 namespace motioncuts {
 
-EditorActions::EditorActions(QMainWindow* window, QUndoStack* undoStack)
+EditorActions::EditorActions(QMainWindow* window, QUndoGroup* undoStack)
     : QObject(window)
 {
     auto make = [window](const QString& text, const QKeySequence& key, const QString& tip) {
@@ -24,6 +24,7 @@ EditorActions::EditorActions(QMainWindow* window, QUndoStack* undoStack)
     };
     open = make(tr("&Open Clip…"), QKeySequence::Open, tr("Open an Acclaim AMC motion (its ASF is found beside it) or a BVH file"));
     openProject = make(tr("Open &Project…"), QKeySequence(tr("Ctrl+Shift+O")), tr("Open a saved MotionCuts project"));
+    openLibrary = make(tr("Open &Library Folder…"), QKeySequence(tr("Ctrl+L")), tr("Open a folder of clips as a library: every clip segmented in the background"));
     save = make(tr("&Save Project"), QKeySequence::Save, tr("Save clip, parameters and edited cuts as a project"));
     saveAs = make(tr("Save Project &As…"), QKeySequence::SaveAs, tr("Save the project under a new name"));
     groundTruth = make(tr("Load &Ground Truth…"), QKeySequence(tr("Ctrl+G")), tr("Load a human segmentation to score the cuts against"));
@@ -89,6 +90,7 @@ void EditorActions::buildMenus(QMainWindow* window)
     file->addAction(open);
     recentMenu = file->addMenu(tr("Open &Recent"));
     file->addAction(openProject);
+    file->addAction(openLibrary);
     file->addSeparator();
     file->addActions({save, saveAs});
     file->addSeparator();

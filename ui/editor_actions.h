@@ -6,7 +6,7 @@
 class QAction;
 class QMainWindow;
 class QMenu;
-class QUndoStack;
+class QUndoGroup;
 
 namespace motioncuts {
 
@@ -17,13 +17,15 @@ namespace motioncuts {
 class EditorActions : public QObject {
     Q_OBJECT
 public:
-    EditorActions(QMainWindow* window, QUndoStack* undo);
+    /// Undo and Redo act on the group's active stack (the session's, or the library's).
+    EditorActions(QMainWindow* window, QUndoGroup* undo);
 
     /// Fills the window's menu bar and main tool bar.
     void buildMenus(QMainWindow* window);
 
     QAction* open = nullptr;
     QAction* openProject = nullptr;
+    QAction* openLibrary = nullptr;
     QAction* save = nullptr;
     QAction* saveAs = nullptr;
     QAction* groundTruth = nullptr;

@@ -6,11 +6,16 @@
 #include "ui/dialogs/export_folder.h"
 #include "ui/dialogs/user_dialogs.h"
 #include "ui/editor_actions.h"
+#include "ui/library/library_document.h"
+#include "ui/library/library_link.h"
+#include "ui/library/library_pane.h"
+#include "ui/library/library_workflow.h"
 #include "ui/panels/ground_truth_panel.h"
 #include "ui/panels/parameter_panel.h"
 #include "ui/recent_files.h"
 #include "ui/session/cut_document.h"
 #include "ui/session/editor_session.h"
+#include "ui/session/session_recovery.h"
 #include "ui/workers/segment_exporter.h"
 #include "ui/workers/segmentation_output.h"
 #include "ui/workers/segmentation_worker.h"
@@ -43,6 +48,8 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableView>
+#include <QApplication>
+#include <QUndoGroup>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -55,9 +62,9 @@ namespace {
 
 constexpr int StatusTimeout = 6000;
 /// Version of the saved dock layout; bumped when the set of panes changes (2: playback
-/// became a dock; 3: all panes nested in one area), so an older layout is ignored instead of
+/// became a dock; 3: all panes nested in one area; 4: the library), so an older layout is ignored instead of
 /// leaving a pane nowhere.
-constexpr int LayoutVersion = 3;
+constexpr int LayoutVersion = 4; // 4: the library pane
 
 bool isOpenable(const QString& path)
 {
@@ -88,7 +95,18 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
     m_session = new EditorSession(m_dialogs, this);
     m_session->setDialogParent(this);
-    m_actions = new EditorActions(this, m_session->undoStack());
+    if (!m_options.recoveryFolder.isEmpty()) {
+        m_recovery = new SessionRecovery(m_session, m_options.recoveryFolder, this);
+        connect(m_recovery, &SessionRecovery::failed, this, [this](const QString& message) {
+            showStatus(tr("Crash recovery: %1").arg(message));
+        });
+    }
+    m_library = new LibraryDocument(this);
+    m_undoGroup = new QUndoGroup(this);
+    m_undoGroup->addStack(m_session->undoStack());
+    m_undoGroup->addStack(m_library->undoStack());
+    m_undoGroup->setActiveStack(m_session->undoStack());
+    m_actions = new EditorActions(this, m_undoGroup);
     m_actions->buildMenus(this);
     m_recent = new RecentFiles(m_actions->recentMenu, this);
     m_drags = new CutDragController(m_session, this);
@@ -105,6 +123,9 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     m_segmentModel->setRenameHandler([this](int segment, const QString& name) { m_session->renameSegment(segment, name); });
     m_segmentList = new SegmentListView(m_segmentModel);
     m_groundTruth = new GroundTruthPanel(m_session);
+    m_libraryPane = new LibraryPane(m_library);
+    m_libraryLink = new LibraryLink(m_library, m_session, m_playback, this);
+    m_libraryWorkflow = new LibraryWorkflow(m_library, m_dialogs, this);
 
     // Playback is a dock like every other pane, so there is no central widget: the docks
     // share the whole window and any of them can be moved, floated or closed.
@@ -121,6 +142,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     connectSession();
     connectActions();
     connectViews();
+    connectLibrary();
     m_parameters->setParams(m_session->params());
     if (m_options.restoreSettings)
         restoreSettings();
@@ -133,7 +155,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 MainWindow::~MainWindow()
 {
     // The session outlives the views while QObject deletes children: nothing it emits from
-    // its destructor may reach this window.
+    // its destructor may reach this window, or the recovery that watches it.
+    delete m_recovery;
     m_session->disconnect(this);
     m_session->cuts()->disconnect(this);
     m_session->undoStack()->disconnect(this);
@@ -161,6 +184,7 @@ void MainWindow::buildDocks()
     m_groundTruthDock = dock(tr("Ground Truth"), QStringLiteral("GroundTruthDock"), new PaneScrollArea(m_groundTruth));
     m_heatmapDock = dock(tr("Motion Similarity Graph"), QStringLiteral("HeatmapDock"), m_heatmap);
     m_segmentsDock = dock(tr("Segments"), QStringLiteral("SegmentsDock"), m_segmentList);
+    m_libraryDock = dock(tr("Library"), QStringLiteral("LibraryDock"), m_libraryPane);
     applyDefaultLayout();
 
     m_segmentList->addToolActions({m_actions->addCut, m_actions->merge, m_actions->deleteCut, m_actions->rename});
@@ -185,6 +209,11 @@ void MainWindow::applyDefaultLayout()
     splitDockWidget(m_heatmapDock, m_segmentsDock, Qt::Vertical);
     for (QDockWidget* d : docks)
         d->show();
+    // The library shares the segments' place and stays hidden until a library is opened.
+    m_libraryDock->setFloating(false);
+    tabifyDockWidget(m_segmentsDock, m_libraryDock);
+    m_libraryDock->setVisible(m_library->isOpen());
+    m_segmentsDock->raise();
     const int side = 330, heatmap = 440;
     const int playback = std::max(400, width() - side - heatmap);
     resizeDocks({m_parametersDock, m_playbackDock, m_heatmapDock}, {side, playback, heatmap}, Qt::Horizontal);
@@ -634,6 +663,45 @@ void MainWindow::showAbout()
 // ---------------------------------------------------------------------------------------
 // Window events
 
+void MainWindow::connectLibrary()
+{
+    connect(m_actions->openLibrary, &QAction::triggered, this, [this] {
+        if (m_libraryWorkflow->openFolderDialog()) {
+            m_libraryDock->show();
+            m_libraryDock->raise();
+        }
+    });
+    connect(m_libraryPane, &LibraryPane::clipActivated, m_libraryLink, &LibraryLink::openClip);
+    connect(m_libraryPane, &LibraryPane::playRequested, m_libraryLink, &LibraryLink::playNext);
+    connect(m_libraryPane, &LibraryPane::exportRequested, m_libraryWorkflow, &LibraryWorkflow::exportDialog);
+    connect(m_library, &LibraryDocument::failed, this, [this](const QString& message) {
+        m_dialogs->showError(this, tr("Library"), message, {});
+    });
+    connect(m_library, &LibraryDocument::updateFinished, this, &MainWindow::showStatus);
+    connect(m_libraryWorkflow, &LibraryWorkflow::exportDone, this, [this](const QStringList& files) {
+        showStatus(tr("Exported the library: %n file(s).", nullptr, int(files.size())));
+    });
+    // Undo acts on the library while its pane has the focus, on the clip's cuts otherwise.
+    connect(qApp, &QApplication::focusChanged, this, [this](QWidget*, QWidget* now) {
+        if (now && window() == now->window())
+            m_undoGroup->setActiveStack(m_libraryPane->isAncestorOf(now) ? m_library->undoStack() : m_session->undoStack());
+    });
+}
+
+bool MainWindow::openLibrary(const QString& folder)
+{
+    if (!m_libraryWorkflow->open(folder))
+        return false;
+    m_libraryDock->show();
+    m_libraryDock->raise();
+    return true;
+}
+
+bool MainWindow::offerRecovery()
+{
+    return m_recovery && m_recovery->offerRestore(m_dialogs, this);
+}
+
 void MainWindow::closeEvent(QCloseEvent* event)
 {
     if (!m_session->maybeSave()) {
@@ -642,6 +710,8 @@ void MainWindow::closeEvent(QCloseEvent* event)
     }
     m_playback->pause();
     m_session->worker()->cancel();
+    if (m_recovery)
+        m_recovery->sessionClosed(); // saved or discarded: nothing to recover
     saveSettings();
     event->accept();
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 class QDockWidget;
+class QUndoGroup;
 class QLabel;
 class QProgressBar;
 
@@ -19,6 +20,10 @@ class CutDragController;
 class EditorActions;
 class EditorSession;
 class GroundTruthPanel;
+class LibraryDocument;
+class LibraryLink;
+class LibraryPane;
+class LibraryWorkflow;
 class MsgHeatmap;
 class ParameterPanel;
 class PlaybackController;
@@ -26,6 +31,7 @@ class RecentFiles;
 class SegmentCountLabel;
 class SegmentListModel;
 class SegmentListView;
+class SessionRecovery;
 class SimilarityPlot;
 class SkeletonView;
 class TimelineWidget;
@@ -41,6 +47,9 @@ public:
     struct Options {
         bool restoreSettings = true;    ///< restore window layout and view settings
         UserDialogs* dialogs = nullptr; ///< message boxes and file pickers; not owned (null: real dialogs)
+        /// Where crash-recovery copies go (RecoveryStore::defaultFolder() for the editor);
+        /// empty: no crash recovery.
+        QString recoveryFolder;
     };
 
     explicit MainWindow(QWidget* parent = nullptr);
@@ -48,6 +57,18 @@ public:
     ~MainWindow() override;
 
     EditorSession* session() const { return m_session; }
+    /// Offers the unsaved sessions of editors that crashed and restores the one chosen.
+    /// Returns whether one is being restored (false without crash recovery).
+    bool offerRecovery();
+    SessionRecovery* recovery() const { return m_recovery; }
+    /// Opens `folder` as the clip library (its pane appears; clips segment in the background).
+    bool openLibrary(const QString& folder);
+    LibraryDocument* library() const { return m_library; }
+    LibraryPane* libraryPane() const { return m_libraryPane; }
+    LibraryWorkflow* libraryWorkflow() const { return m_libraryWorkflow; }
+    QDockWidget* libraryDock() const { return m_libraryDock; }
+    /// Undo and Redo act on its active stack: the library's while its pane has the focus.
+    QUndoGroup* undoGroup() const { return m_undoGroup; }
 
     /// Puts every pane back where a fresh install has it.
     void resetLayout();
@@ -89,6 +110,7 @@ private:
     void connectSession();
     void connectActions();
     void connectViews();
+    void connectLibrary();
     void restoreSettings();
     void saveSettings();
 
@@ -119,6 +141,13 @@ private:
     UserDialogs* m_dialogs = nullptr;
     EditorSession* m_session = nullptr;
     EditorActions* m_actions = nullptr;
+    SessionRecovery* m_recovery = nullptr;
+    QUndoGroup* m_undoGroup = nullptr;
+    LibraryDocument* m_library = nullptr;
+    LibraryPane* m_libraryPane = nullptr;
+    LibraryLink* m_libraryLink = nullptr;
+    LibraryWorkflow* m_libraryWorkflow = nullptr;
+    QDockWidget* m_libraryDock = nullptr;
     int m_currentSegment = 0;
 
     CutDragController* m_drags = nullptr;

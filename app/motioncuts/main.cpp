@@ -6,7 +6,9 @@
 #include "ui/data_paths.h"
 #include "ui/main_window.h"
 #include "ui/session/editor_session.h"
+#include "ui/session/recovery_store.h"
 #include "ui/panels/parameter_panel.h"
+#include "app/motioncuts/library_benchmark.h"
 #include "app/motioncuts/response_benchmark.h"
 #include "app/motioncuts/screenshot_runner.h"
 
@@ -34,8 +36,10 @@ void describeOptions(QCommandLineParser& parser)
         {QStringLiteral("sigma"), QStringLiteral("Sigma in working frames."), QStringLiteral("S")},
         {QStringLiteral("k"), QStringLiteral("Number of segments."), QStringLiteral("K")},
         {QStringLiteral("gt"), QStringLiteral("Ground-truth table or cuts CSV."), QStringLiteral("FILE")},
+        {QStringLiteral("library"), QStringLiteral("Open DIR as a clip library (segmented in the background)."), QStringLiteral("DIR")},
         {QStringLiteral("screenshot"), QStringLiteral("Render the window to FILE once segmented, then exit."), QStringLiteral("FILE")},
         {QStringLiteral("benchmark-response"), QStringLiteral("Time sigma change -> cuts on screen, print, exit.")},
+        {QStringLiteral("benchmark-library"), QStringLiteral("Segment DIR as a library; print clips/s and the GUI's longest stall, exit."), QStringLiteral("DIR")},
         {QStringLiteral("repeat"), QStringLiteral("Benchmark samples (default 10)."), QStringLiteral("N"), QStringLiteral("10")},
     });
 }
@@ -72,19 +76,22 @@ int main(int argc, char* argv[])
     parser.process(app);
     const QString sigma = QStringLiteral("sigma"), k = QStringLiteral("k"), groundTruth = QStringLiteral("gt"),
                   screenshot = QStringLiteral("screenshot"), benchmark = QStringLiteral("benchmark-response"),
-                  repeat = QStringLiteral("repeat");
+                  repeat = QStringLiteral("repeat"), library = QStringLiteral("library");
 
-    const bool unattended = parser.isSet(screenshot) || parser.isSet(benchmark);
+    const QString benchmarkLibrary = QStringLiteral("benchmark-library");
+    const bool unattended = parser.isSet(screenshot) || parser.isSet(benchmark) || parser.isSet(benchmarkLibrary);
     motioncuts::ConsoleDialogs consoleDialogs;
     motioncuts::MainWindow::Options options;
     options.restoreSettings = !unattended;
     if (unattended)
         options.dialogs = &consoleDialogs;
+    else
+        options.recoveryFolder = motioncuts::RecoveryStore::defaultFolder(); // unattended runs leave no copies
     motioncuts::MainWindow window(options);
 
     QString file = parser.positionalArguments().value(0);
     QString truth = parser.value(groundTruth);
-    if (file.isEmpty() && unattended) {
+    if (file.isEmpty() && unattended && !parser.isSet(library)) {
         // No clip given: the bundled demo, with its ground truth.
         file = motioncuts::DataPaths::demoClip();
         if (truth.isEmpty())
@@ -110,16 +117,28 @@ int main(int argc, char* argv[])
     }
     motioncuts::ScreenshotRunner* runner = nullptr;
     if (parser.isSet(screenshot))
-        runner = new motioncuts::ScreenshotRunner(&window, parser.value(screenshot));
+        runner = new motioncuts::ScreenshotRunner(&window, parser.value(screenshot),
+                                                  parser.isSet(library) && file.isEmpty() ? motioncuts::ScreenshotRunner::Wait::Library
+                                                                                          : motioncuts::ScreenshotRunner::Wait::Segmentation);
     else if (parser.isSet(benchmark))
         new motioncuts::ResponseBenchmark(&window, parser.value(repeat).toInt());
     window.show();
+    if (parser.isSet(benchmarkLibrary)) {
+        new motioncuts::LibraryBenchmark(&window, parser.value(benchmarkLibrary));
+        return QApplication::exec();
+    }
 
     // Parameters before the clip, so the first run already uses them.
     window.session()->setParams(params);
+    // A session that died with unsaved edits comes first: restoring it replaces the file
+    // named on the command line.
+    if (window.offerRecovery())
+        return QApplication::exec();
     // openAny() only starts reading a clip (it opens on a worker); the screenshot runner
     // waits for clipOpened and the first segmentation, or captures a failed open.
     bool opened = false;
+    if (parser.isSet(library))
+        opened = window.openLibrary(parser.value(library));
     if (!file.isEmpty())
         opened = window.session()->openAny(file);
     if (!truth.isEmpty())

@@ -2,6 +2,7 @@
 #include "app/motioncuts/screenshot_runner.h"
 
 #include "ui/main_window.h"
+#include "ui/library/library_document.h"
 #include "ui/session/editor_session.h"
 
 #include <QCoreApplication>
@@ -12,15 +13,20 @@
 
 namespace motioncuts {
 
-ScreenshotRunner::ScreenshotRunner(MainWindow* window, QString outputPath, int timeoutMs)
+ScreenshotRunner::ScreenshotRunner(MainWindow* window, QString outputPath, Wait wait, int timeoutMs)
     : QObject(window)
     , m_window(window)
     , m_outputPath(std::move(outputPath))
 {
-    connect(window->session(), &EditorSession::segmentationApplied, this, [this] {
-        // Give the GL view and the heatmap a few frames to paint the new state.
-        QTimer::singleShot(600, this, &ScreenshotRunner::captureAndQuit);
-    });
+    if (wait == Wait::Library)
+        connect(window->library(), &LibraryDocument::updateFinished, this, [this] {
+            QTimer::singleShot(600, this, &ScreenshotRunner::captureAndQuit);
+        });
+    else
+        connect(window->session(), &EditorSession::segmentationApplied, this, [this] {
+            // Give the GL view and the heatmap a few frames to paint the new state.
+            QTimer::singleShot(600, this, &ScreenshotRunner::captureAndQuit);
+        });
     connect(window->session(), &EditorSession::segmentationFailed, this, [this](quint64, const QString& message) {
         QTextStream(stderr) << "motioncuts: segmentation failed: " << message << '\n';
         QTimer::singleShot(300, this, &ScreenshotRunner::captureAndQuit);

@@ -186,6 +186,11 @@ void AtomicFileWriter::publish()
     }
     m_temporary.clear();
     m_committed = true;
+    // The rename is durable once the folder's entry is on disk. Best effort: the file is
+    // complete and visible already, some file systems cannot sync a folder (EINVAL), and a
+    // failure here must not make an export that is in place look failed (or be rolled back).
+    const std::filesystem::path folder = m_destination.parent_path().empty() ? std::filesystem::path(".") : m_destination.parent_path();
+    m_fs->syncDirectory(folder.c_str());
 }
 
 void AtomicFileWriter::writeFile(const std::filesystem::path& destination, std::string_view contents, bool overwrite)

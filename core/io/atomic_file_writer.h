@@ -11,7 +11,8 @@ class FileSystem;
 
 /// Writes one file so that readers only ever see the old file or the complete new one:
 /// the data goes to a temporary file in the destination folder, is flushed to disk
-/// (fsync) and then renamed over the destination by commit().
+/// (fsync) and then renamed over the destination by commit(), whose folder is then synced
+/// too (best effort), so the new name survives a power cut.
 ///
 /// Every failure (missing or read-only folder, full disk, a destination that already
 /// exists without `overwrite`) throws std::runtime_error naming the destination path and the

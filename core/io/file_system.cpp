@@ -18,6 +18,18 @@ int FileSystem::rename(const char* from, const char* to) { return ::rename(from,
 int FileSystem::link(const char* from, const char* to) { return ::link(from, to); }
 int FileSystem::unlink(const char* path) { return ::unlink(path); }
 
+int FileSystem::syncDirectory(const char* path)
+{
+    const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0)
+        return -1;
+    const int result = ::fsync(fd);
+    const int error = errno;
+    ::close(fd);
+    errno = error;
+    return result;
+}
+
 FileSystem& FileSystem::current()
 {
     static FileSystem real;

@@ -24,6 +24,8 @@ public:
     virtual int rename(const char* from, const char* to);
     virtual int link(const char* from, const char* to);
     virtual int unlink(const char* path);
+    /// fsync(2) of the folder `path`: makes a rename inside it durable.
+    virtual int syncDirectory(const char* path);
 
     /// The file system writers use: the innermost live ScopedFileSystem's, else the real one.
     static FileSystem& current();

@@ -46,4 +46,29 @@ motioncuts_add_ui_test(ui_segment_exporter_test SOURCES workers/segment_exporter
 motioncuts_add_ui_test(ui_main_window_test NEEDS_DISPLAY SOURCES main_window_test.cpp)
 motioncuts_add_ui_test(ui_main_window_size_test NEEDS_DISPLAY SOURCES main_window_size_test.cpp)
 
+# Crash recovery. The store test starts recovery_store_helper, a second process that opens or
+# claims a slot and waits to be killed, so orphans and lock contention are real.
+add_executable(recovery_store_helper session/recovery_store_helper.cpp)
+target_link_libraries(recovery_store_helper PRIVATE motioncuts::ui motioncuts::warnings)
+motioncuts_add_ui_test(ui_recovery_store_test SOURCES session/recovery_store_test.cpp)
+target_compile_definitions(ui_recovery_store_test PRIVATE
+    MOTIONCUTS_RECOVERY_HELPER="$<TARGET_FILE:recovery_store_helper>")
+add_dependencies(ui_recovery_store_test recovery_store_helper)
+motioncuts_add_ui_test(ui_autosave_timer_test SOURCES session/autosave_timer_test.cpp)
+motioncuts_add_ui_test(ui_recovery_dialog_test SOURCES dialogs/recovery_dialog_test.cpp)
+
 add_subdirectory(views)
+
+# Crash recovery end to end: editing_session_child edits the demo clip with real key presses
+# and is killed with SIGKILL; the test restores its session in a new window.
+add_executable(editing_session_child session/editing_session_child.cpp)
+target_link_libraries(editing_session_child PRIVATE motioncuts::ui Qt6::Test motioncuts::warnings)
+target_include_directories(editing_session_child PRIVATE ${PROJECT_SOURCE_DIR})
+motioncuts_add_ui_test(ui_session_recovery_test NEEDS_DISPLAY SOURCES session/session_recovery_test.cpp)
+target_compile_definitions(ui_session_recovery_test PRIVATE
+    MOTIONCUTS_EDITING_CHILD="$<TARGET_FILE:editing_session_child>")
+add_dependencies(ui_session_recovery_test editing_session_child)
+
+# The clip library: the document without a window, then the pane driven as a user does.
+motioncuts_add_ui_test(ui_library_document_test SOURCES library/library_document_test.cpp)
+motioncuts_add_ui_test(ui_library_pane_test NEEDS_DISPLAY SOURCES library/library_pane_test.cpp)

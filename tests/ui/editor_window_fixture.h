@@ -12,6 +12,7 @@
 
 #include <QAbstractSpinBox>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <gtest/gtest.h>
@@ -27,6 +28,7 @@ protected:
         MainWindow::Options options;
         options.restoreSettings = false;
         options.dialogs = &dialogs;
+        options.recoveryFolder = recoveryFolder.path(); // crash recovery on, never in the user's folder
         window = std::make_unique<MainWindow>(options);
         window->resize(1280, 900);
         window->show();
@@ -72,6 +74,7 @@ protected:
     }
 
     RecordingDialogs dialogs;
+    QTemporaryDir recoveryFolder;
     std::unique_ptr<MainWindow> window;
 };
 

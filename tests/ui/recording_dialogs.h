@@ -15,6 +15,8 @@ public:
     bool answer = true;
     QString nextFile;
     SaveChoice saveChoice = SaveChoice::Discard;
+    bool restoreRecovery = true;              ///< restore every offered session (else decide later)
+    QList<RecoverableSession> recoveryOffers; ///< what chooseRecovery() was shown
 
     void showError(QWidget*, const QString& title, const QString& text, const QString& details) override
     {
@@ -33,6 +35,24 @@ public:
     }
     QString openFileName(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
     QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
+    QString existingFolder(QWidget*, const QString&, const QString&) override { return nextFile; }
+    /// What chooseLibraryExport() answers (nothing: cancel), and what it was offered.
+    std::optional<LibraryExportOptions> libraryExport;
+    std::vector<BehaviourChoice> libraryExportOffers;
+    std::optional<LibraryExportOptions> chooseLibraryExport(QWidget*, const QString&, const std::vector<BehaviourChoice>& behaviours) override
+    {
+        libraryExportOffers = behaviours;
+        return libraryExport;
+    }
+    RecoveryChoice chooseRecovery(QWidget*, const QList<RecoverableSession>& sessions) override
+    {
+        recoveryOffers = sessions;
+        RecoveryChoice choice;
+        if (restoreRecovery)
+            for (const RecoverableSession& session : sessions)
+                choice.restore << session.id;
+        return choice;
+    }
 };
 
 } // namespace motioncuts::test

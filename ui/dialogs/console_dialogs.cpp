@@ -40,4 +40,21 @@ QString ConsoleDialogs::saveFileName(QWidget*, const QString&, const QString&, c
     return {};
 }
 
+QString ConsoleDialogs::existingFolder(QWidget*, const QString& title, const QString&)
+{
+    QTextStream(stderr) << "motioncuts: " << title << " -> cancelled (unattended)\n";
+    return {};
+}
+
+std::optional<LibraryExportOptions> ConsoleDialogs::chooseLibraryExport(QWidget*, const QString&, const std::vector<BehaviourChoice>&)
+{
+    QTextStream(stderr) << "motioncuts: library export -> cancelled (unattended)\n";
+    return std::nullopt;
+}
+
+UserDialogs::RecoveryChoice ConsoleDialogs::chooseRecovery(QWidget*, const QList<RecoverableSession>&)
+{
+    return {};
+}
+
 } // namespace motioncuts

@@ -16,6 +16,12 @@ public:
     SaveChoice askSaveChanges(QWidget* parent, const QString& text) override;
     QString openFileName(QWidget* parent, const QString& title, const QString& directory, const QString& filter) override;
     QString saveFileName(QWidget* parent, const QString& title, const QString& suggestion, const QString& filter) override;
+    /// Unattended: no folder, no export (say so on stderr).
+    QString existingFolder(QWidget* parent, const QString& title, const QString& directory) override;
+    std::optional<LibraryExportOptions> chooseLibraryExport(QWidget* parent, const QString& folder,
+                                                           const std::vector<BehaviourChoice>& behaviours) override;
+    /// Unattended: every session is kept for the next interactive start.
+    RecoveryChoice chooseRecovery(QWidget* parent, const QList<RecoverableSession>& sessions) override;
 };
 
 } // namespace motioncuts

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "ui/dialogs/user_dialogs.h"
 
+#include "ui/dialogs/library_export_dialog.h"
+#include "ui/dialogs/recovery_dialog.h"
+
 #include <QFileDialog>
 #include <QMessageBox>
 
@@ -39,6 +42,30 @@ QString UserDialogs::openFileName(QWidget* parent, const QString& title, const Q
 QString UserDialogs::saveFileName(QWidget* parent, const QString& title, const QString& suggestion, const QString& filter)
 {
     return QFileDialog::getSaveFileName(parent, title, suggestion, filter);
+}
+
+QString UserDialogs::existingFolder(QWidget* parent, const QString& title, const QString& directory)
+{
+    return QFileDialog::getExistingDirectory(parent, title, directory);
+}
+
+std::optional<LibraryExportOptions> UserDialogs::chooseLibraryExport(QWidget* parent, const QString& folder,
+                                                                     const std::vector<BehaviourChoice>& behaviours)
+{
+    std::vector<LibraryExportDialog::Behaviour> offered;
+    for (const BehaviourChoice& b : behaviours)
+        offered.push_back({b.label, b.name, b.segments});
+    LibraryExportDialog dialog(folder, offered, parent);
+    if (dialog.exec() != QDialog::Accepted)
+        return std::nullopt;
+    return dialog.options();
+}
+
+UserDialogs::RecoveryChoice UserDialogs::chooseRecovery(QWidget* parent, const QList<RecoverableSession>& sessions)
+{
+    RecoveryDialog dialog(sessions, parent);
+    dialog.exec();
+    return {dialog.restoreIds(), dialog.discardIds()};
 }
 
 } // namespace motioncuts

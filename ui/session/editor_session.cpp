@@ -267,12 +267,12 @@ bool EditorSession::openProject(const QString& path)
     return startOpen(clipPath, skeletonPath, std::move(pending));
 }
 
-bool EditorSession::restoreProject(const ProjectFile& project, const QString& projectPath)
+bool EditorSession::openSnapshot(const ProjectFile& project, const QString& projectPath, bool unsaved)
 {
     auto pending = std::make_unique<PendingOpen>();
     pending->project = project;
     pending->projectPath = projectPath;
-    pending->restored = true;
+    pending->restored = unsaved;
     return startOpen(project.clipPath, project.skeletonPath, std::move(pending));
 }
 
@@ -304,8 +304,9 @@ void EditorSession::applyProject(const PendingOpen& pending)
     m_undo->setClean();
     m_unsavedRestore = pending.restored;
     emit titleChanged();
-    emit statusMessage(pending.restored ? tr("Restored the unsaved session of %1.").arg(fileName(project.clipPath))
-                                        : tr("Project %1 opened.").arg(fileName(m_projectPath)));
+    emit statusMessage(pending.restored          ? tr("Restored the unsaved session of %1.").arg(fileName(project.clipPath))
+                       : m_projectPath.isEmpty() ? tr("%1 opened with its cuts.").arg(fileName(project.clipPath))
+                                                 : tr("Project %1 opened.").arg(fileName(m_projectPath)));
 }
 
 ProjectFile EditorSession::snapshot() const

@@ -61,9 +61,12 @@ public:
     bool openGroundTruth(const QString& path);
     /// Opens whatever `path` is (clip, project, ground truth), by extension.
     bool openAny(const QString& path);
-    /// A project restored from elsewhere (crash recovery): opened like openProject(), and
-    /// then counted as unsaved, with `projectPath` (may be empty) as its save location.
-    bool restoreProject(const ProjectFile& project, const QString& projectPath);
+    /// A project held elsewhere (a crash-recovery copy, a library's clip): opened like
+    /// openProject(), with `projectPath` (may be empty) as its save location; `unsaved`
+    /// (recovery) counts it as modified until saved.
+    bool openSnapshot(const ProjectFile& project, const QString& projectPath, bool unsaved);
+    /// openSnapshot(project, projectPath, true).
+    bool restoreProject(const ProjectFile& project, const QString& projectPath) { return openSnapshot(project, projectPath, true); }
     bool saveProject(const QString& path);
     /// Save to the project's path, or ask for one.
     bool save();
