@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# core/ is layered: io -> skeleton -> features -> graph -> segment -> eval -> engine.
+# core/ is layered: io -> skeleton -> features -> graph -> segment -> eval -> engine -> library.
 # Each layer is its own static library so the dependency direction is enforced by the linker;
 # motioncuts::core bundles them. Nothing here may include Qt.
 # Installed, they are the CMake package MotionCuts (resources/cmake/MotionCutsConfig.cmake.in):
@@ -28,6 +28,7 @@ add_subdirectory(graph)
 add_subdirectory(segment)
 add_subdirectory(eval)
 add_subdirectory(engine)
+add_subdirectory(library)
 
 add_library(motioncuts_core INTERFACE)
 add_library(motioncuts::core ALIAS motioncuts_core)
@@ -35,7 +36,7 @@ add_library(MotionCuts::core ALIAS motioncuts_core)
 set_target_properties(motioncuts_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(motioncuts_core INTERFACE
     motioncuts::core_skeleton motioncuts::core_io motioncuts::core_features motioncuts::core_graph
-    motioncuts::core_segment motioncuts::core_eval motioncuts::core_engine)
+    motioncuts::core_segment motioncuts::core_eval motioncuts::core_engine motioncuts::core_library)
 
 if(MOTIONCUTS_INSTALL)
   include(CMakePackageConfigHelpers)

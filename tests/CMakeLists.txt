@@ -27,7 +27,7 @@ function(motioncuts_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "CI=$ENV{CI}" ${ARG_PROPERTIES})
 endfunction()
 
-foreach(dir core/skeleton core/io core/features core/graph core/segment core/eval core/engine app)
+foreach(dir core/skeleton core/io core/features core/graph core/segment core/eval core/engine core/library app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

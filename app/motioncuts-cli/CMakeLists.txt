@@ -18,7 +18,7 @@ add_library(motioncuts_cli_commands STATIC
     bench_command.cpp
     make_demo_command.cpp)
 target_include_directories(motioncuts_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motioncuts_cli_commands PUBLIC motioncuts::core CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(motioncuts_cli_commands PUBLIC motioncuts::core motioncuts::core_library CLI11::CLI11 nlohmann_json::nlohmann_json
     PRIVATE motioncuts::warnings)
 # --version reports the project's version, so it cannot drift from CMakeLists.txt.
 target_compile_definitions(motioncuts_cli_commands PRIVATE MOTIONCUTS_VERSION="${PROJECT_VERSION}")

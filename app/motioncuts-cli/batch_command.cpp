@@ -12,11 +12,12 @@
 #include "core/io/atomic_file_writer.h"
 #include "core/io/csv_writer.h"
 #include "core/io/cuts_writer.h"
+#include "core/library/clip_library.h"
+#include "core/library/parallel_for.h"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -59,77 +60,61 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
     const fs::path output = options.outFolder;
     if (!fs::is_directory(input))
         throw std::runtime_error(input.string() + ": not a folder");
-    SegmentationParams params = options.segmentation.params();
     // A library's clips differ in length and content: what is not given is chosen per clip.
-    if (!options.segmentation.givenSigmaFrames())
-        params.autoSigma = true;
-    if (!options.segmentation.k)
-        params.autoK = true;
+    const SegmentationParams params = options.segmentation.perClipParams();
     const auto [shardIndex, shardCount] = parseShard(options.shard);
     const int jobs = std::max(1, options.jobs.value_or(int(std::max(1u, std::thread::hardware_concurrency()))));
 
-    std::vector<fs::path> clips;
-    for (const auto& entry : fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied)) {
-        std::string ext = entry.path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        if (entry.is_regular_file() && (ext == ".amc" || ext == ".bvh"))
-            clips.push_back(entry.path());
-    }
-    std::sort(clips.begin(), clips.end());
+    // The scan a library uses too (ClipLibrary); an AMC without an ASF fails at its load below
+    // with the loader's message, unless --asf names one.
+    const ClipLibrary library = ClipLibrary::scan(input);
     std::vector<fs::path> mine;
-    for (size_t i = 0; i < clips.size(); ++i)
+    for (size_t i = 0; i < library.clips().size(); ++i)
         if (int(i % size_t(shardCount)) == shardIndex)
-            mine.push_back(clips[i]);
+            mine.push_back(library.clips()[i].absolutePath);
     fs::create_directories(output);
 
     std::vector<ClipOutcome> outcomes(mine.size());
-    std::atomic<size_t> next{0}, done{0};
+    size_t done = 0;
     std::mutex printMutex;
     TerminalProgress progress("batch", err, TerminalProgress::stderrIsTerminal());
     const auto started = std::chrono::steady_clock::now();
-    auto worker = [&] {
-        for (size_t i = next++; i < mine.size(); i = next++) {
-            const fs::path relative = fs::relative(mine[i], input);
-            fs::path result = output / relative;
-            result.replace_extension(".json");
-            ClipOutcome& o = outcomes[i];
-            o.clip = relative.generic_string();
-            o.detail = result.string();
-            const auto t0 = std::chrono::steady_clock::now();
-            try {
-                if (fs::exists(result)) {
-                    o.status = "skipped";
-                } else {
-                    const auto clip = std::make_shared<const Clip>(options.clip.load(mine[i].string()));
-                    SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
-                    const SegmentationResult r = engine.run(params);
-                    const Motion& m = clip->motion;
-                    fs::create_directories(result.parent_path());
-                    writeCutsJson(result, toCutSegments(r, m.firstFrame, m.frameNumber(m.frameCount() - 1)),
-                                  describeResult(r, mine[i].string(), m.fps));
-                    o.status = "ok";
-                    o.frames = m.frameCount();
-                    o.segments = r.segmentCount();
-                }
-            } catch (const std::exception& e) {
-                o.status = "error";
-                o.detail = e.what();
+    parallelFor(mine.size(), jobs, [&](size_t i) {
+        const fs::path relative = fs::relative(mine[i], input);
+        fs::path result = output / relative;
+        result.replace_extension(".json");
+        ClipOutcome& o = outcomes[i];
+        o.clip = relative.generic_string();
+        o.detail = result.string();
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            if (fs::exists(result)) {
+                o.status = "skipped";
+            } else {
+                const auto clip = std::make_shared<const Clip>(options.clip.load(mine[i].string()));
+                SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
+                const SegmentationResult r = engine.run(params);
+                const Motion& m = clip->motion;
+                fs::create_directories(result.parent_path());
+                writeCutsJson(result, toCutSegments(r, m.firstFrame, m.frameNumber(m.frameCount() - 1)),
+                              describeResult(r, mine[i].string(), m.fps));
+                o.status = "ok";
+                o.frames = m.frameCount();
+                o.segments = r.segmentCount();
             }
-            o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            const size_t finished = ++done;
-            std::lock_guard lock(printMutex);
-            std::string line = "[" + std::to_string(finished) + "/" + std::to_string(mine.size()) + "] " + o.status + ' ' + o.clip;
-            if (o.status == "error")
-                line += ": " + o.detail;
-            progress.message(line, err);
-            progress.update(double(finished) / double(mine.size()));
+        } catch (const std::exception& e) {
+            o.status = "error";
+            o.detail = e.what();
         }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::min<int>(jobs, int(std::max<size_t>(1, mine.size()))); ++t)
-        pool.emplace_back(worker);
-    for (auto& t : pool)
-        t.join();
+        o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::lock_guard lock(printMutex);
+        const size_t finished = ++done;
+        std::string line = "[" + std::to_string(finished) + "/" + std::to_string(mine.size()) + "] " + o.status + ' ' + o.clip;
+        if (o.status == "error")
+            line += ": " + o.detail;
+        progress.message(line, err);
+        progress.update(double(finished) / double(mine.size()));
+    });
     progress.finish();
 
     // One summary per shard so that array tasks never write the same file; only shard 0

@@ -159,4 +159,14 @@ SegmentationParams SegmentationOptions::params() const
     return p;
 }
 
+SegmentationParams SegmentationOptions::perClipParams() const
+{
+    SegmentationParams p = params();
+    if (!givenSigmaFrames())
+        p.autoSigma = true;
+    if (!k)
+        p.autoK = true;
+    return p;
+}
+
 } // namespace motioncuts::cli

@@ -48,6 +48,10 @@ struct SegmentationOptions {
     /// SegmentationParams' defaults with every given option applied. Throws UsageError for
     /// values that parsing did not check (callers may fill the struct by hand).
     SegmentationParams params() const;
+
+    /// params() for many clips (batch, library): sigma and K that are not given are chosen
+    /// per clip (as with --auto), since one fixed value does not fit every clip of a library.
+    SegmentationParams perClipParams() const;
 };
 
 } // namespace motioncuts::cli

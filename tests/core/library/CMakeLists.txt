@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+motioncuts_add_test(clip_library_test SOURCES clip_library_test.cpp LIBS motioncuts::core_library)
+motioncuts_add_test(parallel_for_test SOURCES parallel_for_test.cpp LIBS motioncuts::core_library)
