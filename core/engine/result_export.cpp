@@ -8,6 +8,8 @@
 
 namespace motioncuts {
 
+std::string jsonNumber(double value) { return std::isfinite(value) ? shortestText(value) : std::string("null"); }
+
 std::vector<CutSegment> toCutSegments(const SegmentationResult& result, int firstFrame, int lastFrame,
                                       const std::vector<std::string>& names)
 {
@@ -28,10 +30,26 @@ std::vector<CutSegment> toCutSegments(const SegmentationResult& result, int firs
     return segments;
 }
 
+JsonMetadata describeParams(const SegmentationParams& p)
+{
+    return {
+        {"method", jsonQuoted(std::string(methodName(p.method)))},
+        {"features", jsonQuoted(std::string(featureSetName(p.featureSet)))},
+        {"working_fps", jsonNumber(p.workingFps)},
+        {"sigma_frames", jsonNumber(p.sigmaFrames)},
+        {"sigma_seconds", jsonNumber(p.sigmaSeconds())},
+        {"k", std::to_string(p.k)},
+        {"auto_sigma", p.autoSigma ? "true" : "false"},
+        {"auto_k", p.autoK ? "true" : "false"},
+        {"min_segment_seconds", jsonNumber(p.minSegmentSeconds)},
+        {"feature_window_seconds", jsonNumber(p.featureWindowSeconds)},
+        {"refine_cuts", p.refineCuts ? "true" : "false"},
+        {"behaviours_requested", std::to_string(p.behaviours)},
+    };
+}
+
 JsonMetadata describeResult(const SegmentationResult& result, const std::string& clipPath, double sourceFps)
 {
-    const SegmentationParams& p = result.params;
-    auto number = [](double v) { return std::isfinite(v) ? shortestText(v) : std::string("null"); };
     std::string cuts = "[";
     for (size_t i = 0; i < result.cuts.size(); ++i)
         cuts += (i ? "," : "") + std::to_string(result.cuts[i]);
@@ -41,27 +59,17 @@ JsonMetadata describeResult(const SegmentationResult& result, const std::string&
     for (size_t i = 0; i < result.labels.size(); ++i)
         labels += (i ? "," : "") + std::to_string(result.labels[i]);
     labels += "]";
-    return {
-        {"clip", jsonQuoted(clipPath)},
-        {"source_fps", number(sourceFps)},
-        {"method", jsonQuoted(std::string(methodName(p.method)))},
-        {"features", jsonQuoted(std::string(featureSetName(p.featureSet)))},
-        {"working_fps", number(p.workingFps)},
-        {"sigma_frames", number(p.sigmaFrames)},
-        {"sigma_seconds", number(p.sigmaSeconds())},
-        {"k", std::to_string(p.k)},
-        {"auto_sigma", p.autoSigma ? "true" : "false"},
-        {"auto_k", p.autoK ? "true" : "false"},
-        {"min_segment_seconds", number(p.minSegmentSeconds)},
-        {"feature_window_seconds", number(p.featureWindowSeconds)},
-        {"refine_cuts", p.refineCuts ? "true" : "false"},
-        {"behaviours_requested", std::to_string(p.behaviours)},
+    JsonMetadata metadata{{"clip", jsonQuoted(clipPath)}, {"source_fps", jsonNumber(sourceFps)}};
+    const JsonMetadata params = describeParams(result.params);
+    metadata.insert(metadata.end(), params.begin(), params.end());
+    metadata.insert(metadata.end(), {
         {"labels", labels},
-        {"ncut", number(result.ncutValue)},
+        {"ncut", jsonNumber(result.ncutValue)},
         {"status", jsonQuoted(statusName(result.status))},
         {"cuts", cuts},
-        {"seconds", number(result.seconds)},
-    };
+        {"seconds", jsonNumber(result.seconds)},
+    });
+    return metadata;
 }
 
 } // namespace motioncuts

@@ -4,5 +4,10 @@
 motioncuts_core_library(library
   SOURCES
     clip_library.cpp
+    library_state.cpp
+    library_file.cpp
     parallel_for.cpp
   DEPENDS motioncuts::core_engine motioncuts::core_io motioncuts::core_skeleton)
+# The library file is JSON (nlohmann-json), kept out of the public headers as in core/io.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(motioncuts_core_library PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -8,8 +8,9 @@ motioncuts_add_test(amc_reader_test SOURCES amc_reader_test.cpp LIBS motioncuts:
 motioncuts_add_test(bvh_reader_test SOURCES bvh_reader_test.cpp LIBS motioncuts::core_io Eigen3::Eigen)
 motioncuts_add_test(clip_loader_test SOURCES clip_loader_test.cpp LIBS motioncuts::core_io)
 motioncuts_add_test(ground_truth_reader_test SOURCES ground_truth_reader_test.cpp LIBS motioncuts::core_io)
-# The broken-file corpus (tests/data/broken/EXPECTED.tsv) exercises all the readers above.
-motioncuts_add_test(broken_file_corpus_test SOURCES broken_file_corpus_test.cpp LIBS motioncuts::core_io)
+# The broken-file corpus (tests/data/broken/EXPECTED.tsv) exercises all the readers above,
+# and the library file's (core/library).
+motioncuts_add_test(broken_file_corpus_test SOURCES broken_file_corpus_test.cpp LIBS motioncuts::core_io motioncuts::core_library)
 # Writers.
 motioncuts_add_test(atomic_file_writer_test SOURCES atomic_file_writer_test.cpp LIBS motioncuts::core_io)
 motioncuts_add_test(csv_writer_test SOURCES csv_writer_test.cpp LIBS motioncuts::core_io)

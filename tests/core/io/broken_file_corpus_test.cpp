@@ -8,6 +8,7 @@
 #include "core/io/bvh_reader.h"
 #include "core/io/ground_truth_reader.h"
 #include "core/io/parse_error.h"
+#include "core/library/library_file.h"
 #include "tests/support/shared_data.h"
 
 #include <gtest/gtest.h>
@@ -58,6 +59,8 @@ void readBroken(const std::string& path)
         AsfReader::readFile(path);
     } else if (ext == ".bvh") {
         BvhReader::readFile(path);
+    } else if (ext == ".mclib") {
+        LibraryFile::read(path);
     } else if (ext == ".amc") {
         const Skeleton skeleton = AsfReader::readFile((test::testDataDir() / "asf" / "minimal.asf").string());
         AmcReader::readFile(path, skeleton);

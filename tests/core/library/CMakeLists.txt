@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: MIT
 motioncuts_add_test(clip_library_test SOURCES clip_library_test.cpp LIBS motioncuts::core_library)
 motioncuts_add_test(parallel_for_test SOURCES parallel_for_test.cpp LIBS motioncuts::core_library)
+motioncuts_add_test(library_file_test SOURCES library_file_test.cpp LIBS motioncuts::core_library)
