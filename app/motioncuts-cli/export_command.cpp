@@ -5,9 +5,8 @@
 
 #include "terminal_progress.h"
 
-#include "core/io/amc_writer.h"
 #include "core/io/atomic_file_set.h"
-#include "core/io/bvh_writer.h"
+#include "core/io/clip_range_export.h"
 #include "core/skeleton/resampled_motion.h"
 
 #include <CLI/CLI.hpp>
@@ -15,7 +14,6 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -40,14 +38,6 @@ std::pair<int, int> parseRange(const std::string& text)
         || !parse(std::string_view(text).substr(colon + 1), range.second))
         throw UsageError{"--range expects FIRST:LAST frame numbers, e.g. 100:250; got '" + text + "'"};
     return range;
-}
-
-std::string readBytes(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
 }
 
 std::string formatFps(double fps)
@@ -131,24 +121,13 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
             lastRow = resampled.motion.frameCount() - 1;
         }
         const std::string frames = std::to_string(lastRow - firstRow + 1) + " frames at " + formatFps(written->motion.fps);
-        if (format == "bvh") {
-            files.add(target, BvhWriter::format(*written, firstRow, lastRow, bvh));
+        ClipRangeExport::add(files, *written, firstRow, lastRow, target,
+                             format == "bvh" ? ExportFormat::Bvh : ExportFormat::Amc, bvh);
+        if (format == "bvh")
             messages.push_back("wrote " + target.string() + " (" + frames + ")");
-        } else {
-            // The ASF keeps its own name, so exports of several ranges share one skeleton file and
-            // findAsfFor("86_01_100-250.amc") finds "86.asf" again.
-            const std::string base = target.stem().string();
-            const fs::path asfTarget = folder / (clip.skeletonPath.empty() ? fs::path(base + ".asf") : fs::path(clip.skeletonPath).filename());
-            // An identical skeleton already in the folder (an earlier export) is kept as it is.
-            // (is_regular_file: a FIFO of that name would block the comparison forever.)
-            const bool asfPresent = !clip.skeletonPath.empty() && fs::is_regular_file(asfTarget)
-                                    && (fs::equivalent(asfTarget, clip.skeletonPath, ec) || readBytes(asfTarget) == readBytes(clip.skeletonPath));
-            const std::vector<fs::path> added = files.destinations();
-            if (!asfPresent && std::find(added.begin(), added.end(), asfTarget) == added.end())
-                files.add(asfTarget, AmcWriter::asfText(clip));
-            files.add(target, AmcWriter::format(*written, firstRow, lastRow));
-            messages.push_back("wrote " + target.string() + " (" + frames + ") and " + asfTarget.string());
-        }
+        else
+            messages.push_back("wrote " + target.string() + " (" + frames + ") and "
+                               + ClipRangeExport::asfTarget(clip, target).string());
         progress.update(double(i + 1) / double(ranges.size()));
     }
     files.commit();

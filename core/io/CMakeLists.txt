@@ -20,6 +20,7 @@ motioncuts_core_library(io
     amc_writer.cpp
     bvh_writer.cpp
     cuts_writer.cpp
+    clip_range_export.cpp
     demo_clip.cpp
   DEPENDS motioncuts::core_skeleton)
 # JSON is read (ground truth) and written (cut lists) with nlohmann-json; it stays out of the

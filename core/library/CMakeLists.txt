@@ -6,6 +6,7 @@ motioncuts_core_library(library
     clip_library.cpp
     library_state.cpp
     library_file.cpp
+    library_exporter.cpp
     parallel_for.cpp
   DEPENDS motioncuts::core_engine motioncuts::core_io motioncuts::core_skeleton)
 # The library file is JSON (nlohmann-json), kept out of the public headers as in core/io.

@@ -2,3 +2,7 @@
 motioncuts_add_test(clip_library_test SOURCES clip_library_test.cpp LIBS motioncuts::core_library)
 motioncuts_add_test(parallel_for_test SOURCES parallel_for_test.cpp LIBS motioncuts::core_library)
 motioncuts_add_test(library_file_test SOURCES library_file_test.cpp LIBS motioncuts::core_library)
+find_package(nlohmann_json 3 REQUIRED)
+# Reads every exported file back with the core readers; the JSON manifest with nlohmann-json.
+motioncuts_add_test(library_exporter_test SOURCES library_exporter_test.cpp
+  LIBS motioncuts::core_library nlohmann_json::nlohmann_json)
