@@ -21,22 +21,42 @@ std::vector<int> behaviourLabels(const Eigen::MatrixXd& X, const std::vector<int
         throw std::invalid_argument("behaviourLabels: behaviours >= 0, framesPerSegment >= 1 and mergeThreshold >= 0");
     if (segments == 1)
         return {0};
+    std::vector<SegmentRows> rows;
+    for (int s = 0; s < segments; ++s)
+        rows.push_back({&X, s ? cuts[size_t(s - 1)] : 0, s < segments - 1 ? cuts[size_t(s)] : n});
+    return groupSegments(rows, params);
+}
+
+std::vector<int> groupSegments(const std::vector<SegmentRows>& segmentRows, const BehaviourLabelParams& params)
+{
+    if (params.behaviours < 0 || params.framesPerSegment < 1 || !(params.mergeThreshold >= 0.0))
+        throw std::invalid_argument("groupSegments: behaviours >= 0, framesPerSegment >= 1 and mergeThreshold >= 0");
+    const int segments = int(segmentRows.size());
+    if (segments == 0)
+        return {};
+    for (const SegmentRows& r : segmentRows)
+        if (!r.features || r.firstRow < 0 || r.endRow <= r.firstRow || r.endRow > r.features->rows()
+            || r.features->cols() != segmentRows[0].features->cols())
+            throw std::invalid_argument("groupSegments: every segment needs rows inside its feature matrix, and the "
+                                        "matrices the same columns");
+    if (segments == 1)
+        return {0};
 
     // Evenly spaced sample rows of every segment.
     std::vector<std::vector<int>> rows(static_cast<size_t>(segments));
     for (int s = 0; s < segments; ++s) {
-        const int first = s ? cuts[size_t(s - 1)] : 0, end = s < segments - 1 ? cuts[size_t(s)] : n;
+        const int first = segmentRows[size_t(s)].firstRow, end = segmentRows[size_t(s)].endRow;
         const int count = std::min(end - first, params.framesPerSegment);
         for (int i = 0; i < count; ++i)
             rows[size_t(s)].push_back(first + int((long long)(end - first) * i / count));
     }
-    std::vector<int> all;
+    int m = 0;
     for (const auto& r : rows)
-        all.insert(all.end(), r.begin(), r.end());
-    const int m = int(all.size());
-    Eigen::MatrixXd S(m, X.cols());
-    for (int i = 0; i < m; ++i)
-        S.row(i) = X.row(all[size_t(i)]);
+        m += int(r.size());
+    Eigen::MatrixXd S(m, segmentRows[0].features->cols());
+    for (int s = 0, i = 0; s < segments; ++s)
+        for (int row : rows[size_t(s)])
+            S.row(i++) = segmentRows[size_t(s)].features->row(row);
     const Eigen::VectorXd norms = S.rowwise().squaredNorm();
     Eigen::MatrixXd D2 = (norms.replicate(1, m) + norms.transpose().replicate(m, 1) - 2.0 * S * S.transpose()).cwiseMax(0.0);
     std::vector<double> upper;

@@ -29,4 +29,20 @@ struct BehaviourLabelParams {
 /// appearance. Throws std::invalid_argument on bad cuts or parameters.
 std::vector<int> behaviourLabels(const Eigen::MatrixXd& X, const std::vector<int>& cuts, const BehaviourLabelParams& params = {});
 
+/// One segment for groupSegments: rows [firstRow, endRow) of `*features` (not owned).
+struct SegmentRows {
+    const Eigen::MatrixXd* features = nullptr;
+    int firstRow = 0;
+    int endRow = 0;
+};
+
+/// The grouping behind behaviourLabels, for segments that may lie in different feature
+/// matrices (several clips): the same sampling, kernel width (median over all sampled frames
+/// of all segments), MMD^2 and average linkage. The matrices must have the same columns with
+/// the same meaning (clips of one skeleton layout, one feature set). behaviourLabels(X, cuts)
+/// is groupSegments of X's segments. Returns one label per segment, 0.. in order of first
+/// appearance. Throws std::invalid_argument on empty or out-of-range rows, matrices of
+/// different widths, or bad parameters.
+std::vector<int> groupSegments(const std::vector<SegmentRows>& segments, const BehaviourLabelParams& params = {});
+
 } // namespace motioncuts

@@ -45,5 +45,27 @@ TEST(BehaviourLabels, OneSegmentAndBadInput)
     EXPECT_THROW(behaviourLabels(x, {50}, p), std::invalid_argument);
 }
 
+TEST(GroupSegments, SegmentsOfTwoMatricesGroupAsTheirConcatenationDoes)
+{
+    // Two "clips" of one layout; stacked, they are one clip with a cut at the junction.
+    const Eigen::MatrixXd x = test::plantedSequence({120, 90, 150, 100, 80}, {0, 1, 0, 2, 1}, 0.1);
+    const Eigen::MatrixXd a = x.topRows(210), b = x.bottomRows(x.rows() - 210);
+    const std::vector<int> labels = groupSegments({{&a, 0, 120}, {&a, 120, 210}, {&b, 0, 150}, {&b, 150, 250}, {&b, 250, 330}});
+    EXPECT_EQ(labels, behaviourLabels(x, {120, 210, 360, 460}));
+    EXPECT_EQ(labels, (std::vector<int>{0, 1, 0, 2, 1}));
+}
+
+TEST(GroupSegments, RefusesRowsOutsideTheirMatrixAndMixedWidths)
+{
+    const Eigen::MatrixXd a = test::plantedSequence({50, 50}, {0, 1}, 0.1);
+    const Eigen::MatrixXd narrow = a.leftCols(a.cols() - 1);
+    EXPECT_TRUE(groupSegments({}).empty());
+    EXPECT_EQ(groupSegments({{&a, 0, 100}}), (std::vector<int>{0}));
+    EXPECT_THROW(groupSegments({{&a, 0, 101}, {&a, 0, 10}}), std::invalid_argument);
+    EXPECT_THROW(groupSegments({{&a, 10, 10}, {&a, 0, 10}}), std::invalid_argument);
+    EXPECT_THROW(groupSegments({{&a, 0, 50}, {&narrow, 0, 50}}), std::invalid_argument);
+    EXPECT_THROW(groupSegments({{nullptr, 0, 50}}), std::invalid_argument);
+}
+
 } // namespace
 } // namespace motioncuts
