@@ -15,6 +15,8 @@ add_library(motioncuts_cli_commands STATIC
     evaluate_command.cpp
     evaluate_splices_command.cpp
     batch_command.cpp
+    library_command.cpp
+    export_library_command.cpp
     bench_command.cpp
     make_demo_command.cpp)
 target_include_directories(motioncuts_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

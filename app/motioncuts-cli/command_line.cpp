@@ -6,7 +6,9 @@
 #include "evaluate_command.h"
 #include "evaluate_splices_command.h"
 #include "export_command.h"
+#include "export_library_command.h"
 #include "info_command.h"
+#include "library_command.h"
 #include "make_demo_command.h"
 #include "segment_command.h"
 
@@ -36,7 +38,8 @@ CommandLine::CommandLine()
     app.footer(exitCodes); // inherited by the subcommands added below
     using AddCommand = CommandAction (*)(CLI::App&);
     for (const AddCommand add : {addInfoCommand, addExportCommand, addSegmentCommand, addEvaluateCommand,
-                                 addEvaluateSplicesCommand, addBatchCommand, addBenchCommand, addMakeDemoCommand}) {
+                                 addEvaluateSplicesCommand, addBatchCommand, addLibraryCommand, addExportLibraryCommand,
+                                 addBenchCommand, addMakeDemoCommand}) {
         CommandAction action = add(app);
         m_commands.emplace_back(app.get_subcommands({}).back(), std::move(action));
     }

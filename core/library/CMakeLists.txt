@@ -8,6 +8,7 @@ motioncuts_core_library(library
     library_file.cpp
     library_exporter.cpp
     library_behaviours.cpp
+    library_updater.cpp
     parallel_for.cpp
   DEPENDS motioncuts::core_engine motioncuts::core_io motioncuts::core_skeleton)
 # The library file is JSON (nlohmann-json), kept out of the public headers as in core/io.

@@ -8,6 +8,7 @@
 #include "core/io/clip_loader.h"
 #include "core/io/ground_truth_reader.h"
 #include "core/eval/cut_evaluation.h"
+#include "core/library/library_file.h"
 #include "tests/support/read_bytes.h"
 #include "tests/support/shared_data.h"
 
@@ -450,6 +451,97 @@ TEST_F(CliTest, BatchIsResumableAndReportsABadClipWithoutStopping)
     EXPECT_CONTAINS(second.out, "1 already done");
 }
 
+TEST_F(CliTest, LibrarySegmentsEveryClipOnceAndExportsItsSegments)
+{
+    const fs::path folder = m_dir / "library";
+    fs::create_directories(folder / "take2");
+    fs::copy_file(test::demoDataDir() / "demo.amc", folder / "demo.amc");
+    fs::copy_file(test::demoDataDir() / "demo.asf", folder / "demo.asf");
+    fs::copy_file(test::demoDataDir() / "demo.amc", folder / "take2" / "demo_2.amc");
+    fs::copy_file(test::demoDataDir() / "demo.asf", folder / "take2" / "demo.asf");
+    const fs::path file = m_dir / "demo.mclib";
+
+    const CliRun first = run("library " + quoted(folder) + " --out " + quoted(file) + " -j 2 --k 6");
+    ASSERT_EQ(first.exitCode, 0) << first.out << first.err;
+    EXPECT_CONTAINS(first.out, "2 clips (2 segmented, 0 unchanged, 0 hand-edited, 0 failed), 12 segments, ");
+    EXPECT_CONTAINS(first.err, "segmented take2/demo_2.amc: 6 segments");
+    EXPECT_CONTAINS(first.out, "\n  0 behaviour0: "); // each behaviour: its count and total seconds
+    const LibraryState state = LibraryFile::read(file);
+    ASSERT_EQ(state.clips.size(), 2u);
+    EXPECT_EQ(state.clips[0].labels, state.clips[1].labels); // the same motion: the same behaviours
+    EXPECT_EQ(state.folder, folder.string());
+
+    const CliRun again = run("library " + quoted(folder) + " --out " + quoted(file) + " --k 6");
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    EXPECT_CONTAINS(again.out, "2 clips (0 segmented, 2 unchanged, 0 hand-edited, 0 failed)");
+
+    const fs::path out = m_dir / "segments";
+    const CliRun exported = run("export-library " + quoted(file) + " --out " + quoted(out)
+                                + " --format both --handles 12 --fps 30 --recentre --template '{clip}_{index}_{start}'");
+    ASSERT_EQ(exported.exitCode, 0) << exported.err;
+    EXPECT_CONTAINS(exported.out, "exported 12 segments into " + out.string());
+    const Json manifest = Json::parse(readBytes(out / "manifest.json"));
+    ASSERT_EQ(manifest["segments"].size(), 12u);
+    for (const Json& segment : manifest["segments"]) {
+        ASSERT_EQ(segment["files"].size(), 3u);
+        const int sourceFrames = segment["last_written"].get<int>() - segment["first_written"].get<int>() + 1;
+        for (const Json& name : segment["files"]) {
+            if (name.get<std::string>().ends_with(".asf"))
+                continue;
+            const Clip clip = loadClip((out / name.get<std::string>()).string(), ClipLoadOptions{});
+            EXPECT_EQ(clip.motion.frameCount(), (sourceFrames - 1) * 30 / 120 + 1) << name;
+        }
+    }
+    EXPECT_TRUE(fs::exists(out / "manifest.csv"));
+    EXPECT_TRUE(fs::exists(out / "demo_01_1.amc"));
+    EXPECT_TRUE(fs::exists(out / "demo.asf"));
+
+    // Only one behaviour, by name; into a folder that already holds these files.
+    const std::string walk = state.behaviours.at(state.clips[0].labels[0]);
+    const CliRun refused = run("export-library " + quoted(file) + " --out " + quoted(out) + " --behaviours " + walk
+                               + " --template '{clip}_{index}_{start}'");
+    EXPECT_EQ(refused.exitCode, 1);
+    EXPECT_CONTAINS(refused.err, "exists; pass --force to overwrite");
+    const CliRun forced = run("export-library " + quoted(file) + " --out " + quoted(out) + " --behaviours " + walk
+                              + " --template '{clip}_{index}_{start}' --format bvh --force");
+    EXPECT_EQ(forced.exitCode, 0) << forced.err;
+    size_t ofWalk = 0;
+    for (const LibraryClipState& clip : state.clips)
+        ofWalk += size_t(std::count(clip.labels.begin(), clip.labels.end(), state.clips[0].labels[0]));
+    EXPECT_GE(ofWalk, 2u); // at least the first segment of each clip
+    EXPECT_EQ(Json::parse(readBytes(out / "manifest.json"))["segments"].size(), ofWalk);
+}
+
+TEST_F(CliTest, LibraryAndExportLibraryNameBadInput)
+{
+    const CliRun missing = run("library " + quoted(m_dir / "nowhere"));
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_CONTAINS(missing.err, (m_dir / "nowhere").string() + ": not a folder");
+
+    const fs::path broken = test::testDataDir() / "broken" / "library_unknown_status.mclib";
+    const CliRun bad = run("export-library " + quoted(broken) + " --out " + quoted(m_dir / "out"));
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_CONTAINS(bad.err, broken.string() + ":18:");
+    EXPECT_CONTAINS(bad.err, "\"status\" is \"done\"; expected new, segmented, hand-edited or error");
+    // A broken library file is never overwritten by `library`.
+    fs::create_directories(m_dir / "clips");
+    const CliRun update = run("library " + quoted(m_dir / "clips") + " --out " + quoted(broken));
+    EXPECT_EQ(update.exitCode, 1);
+    EXPECT_CONTAINS(update.err, broken.string() + ":18:");
+
+    const fs::path fixture = test::testDataDir() / "library" / "two_clips.mclib";
+    const CliRun placeholder = run("export-library " + quoted(fixture) + " --out " + quoted(m_dir / "out") + " --template '{clip}_{take}'");
+    EXPECT_EQ(placeholder.exitCode, 2);
+    EXPECT_CONTAINS(placeholder.err, "--template: unknown placeholder {take} in the name template '{clip}_{take}'; expected "
+                                     "{clip}, {index}, {label}, {start} or {end}");
+    const CliRun behaviour = run("export-library " + quoted(fixture) + " --out " + quoted(m_dir / "out") + " --behaviours run");
+    EXPECT_EQ(behaviour.exitCode, 2);
+    EXPECT_CONTAINS(behaviour.err, "--behaviours: no behaviour 'run' in " + fixture.string() + "; it has walk (0), jump (1)");
+    const CliRun format = run("export-library " + quoted(fixture) + " --out " + quoted(m_dir / "out") + " --format fbx");
+    EXPECT_EQ(format.exitCode, 2);
+    EXPECT_FALSE(fs::exists(m_dir / "out"));
+}
+
 } // namespace
 } // namespace motioncuts
 
@@ -474,8 +566,8 @@ TEST_F(CliTest, EveryCommandIsDeclared)
     std::vector<std::string> names;
     for (const CLI::App* command : declaredCommands(commandLine))
         names.push_back(command->get_name());
-    EXPECT_EQ(names, (std::vector<std::string>{"info", "export", "segment", "evaluate", "evaluate-splices", "batch", "bench",
-                                               "make-demo"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"info", "export", "segment", "evaluate", "evaluate-splices", "batch", "library",
+                                               "export-library", "bench", "make-demo"}));
 }
 
 TEST_F(CliTest, HelpOfEveryCommandListsEveryDeclaredOption)

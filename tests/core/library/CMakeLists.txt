@@ -9,3 +9,4 @@ motioncuts_add_test(library_exporter_test SOURCES library_exporter_test.cpp
 # On real data: the CMU subject-86 trials with their ground truth (adjusted Rand index).
 motioncuts_add_test(library_behaviours_test SOURCES library_behaviours_test.cpp
   LIBS motioncuts::core_library motioncuts::core_eval)
+motioncuts_add_test(library_updater_test SOURCES library_updater_test.cpp LIBS motioncuts::core_library)
