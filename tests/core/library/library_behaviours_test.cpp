@@ -2,7 +2,9 @@
 #include "core/library/library_behaviours.h"
 
 #include "core/engine/segmentation_engine.h"
+#include "core/eval/behaviour_splicer.h"
 #include "core/eval/frame_accuracy.h"
+#include "core/eval/splice_catalogue.h"
 #include "core/io/bvh_reader.h"
 #include "core/io/bvh_writer.h"
 #include "core/io/clip_loader.h"
@@ -17,6 +19,7 @@
 #include <array>
 #include <set>
 #include <iostream>
+#include <random>
 #include <stdexcept>
 
 namespace motioncuts {
@@ -211,6 +214,83 @@ TEST_F(Subject86Behaviours, WithTheCountFromTheDataTheGroupingStaysAboveChance)
               << ", different " << pairs[2] << "/" << pairs[3] << "\n";
     EXPECT_EQ(pairs[2], 0); // no two different behaviours of the two trials are merged
     EXPECT_GT(ariTogether, 0.5);
+}
+
+// Adjusted Rand index of `labels` (per clip, per true segment) over all clips as one timeline.
+double timelineAri(const std::vector<GroundTruth>& truths, const std::vector<std::vector<int>>& labels)
+{
+    GroundTruth all;
+    std::vector<int> cuts, flat;
+    int shift = 0;
+    for (size_t c = 0; c < truths.size(); ++c) {
+        for (size_t s = 0; s < truths[c].segments.size(); ++s) {
+            GroundTruthSegment segment = truths[c].segments[s];
+            if (c + s > 0)
+                cuts.push_back(segment.firstFrame + shift);
+            segment.firstFrame += shift;
+            segment.lastFrame += shift;
+            all.segments.push_back(segment);
+        }
+        flat.insert(flat.end(), labels[c].begin(), labels[c].end());
+        shift = all.segments.back().lastFrame;
+    }
+    all.frameCount = shift;
+    return adjustedRandIndex(cuts, flat, all);
+}
+
+// Six seeded splices of single-behaviour Bandai takes (tests/benchmarks/splices/bandai.csv,
+// ten behaviours, recurring), grouped on their true cuts: behaviours recur across splices,
+// so grouping them together should beat grouping each splice alone.
+TEST(LibraryBehavioursSplices, BandaiBehavioursRecurAcrossSplices)
+{
+    MOTIONCUTS_REQUIRE_SHARED(test::sharedFile("bandai/dataset-2"));
+    BehaviourSpliceOptions options;
+    options.recurrence = 0.3;
+    const BehaviourSplicer splicer = BehaviourSplicer::fromCatalogue(
+        SpliceCatalogue::read((test::testDataDir().parent_path() / "benchmarks/splices/bandai.csv").string(),
+                              test::sharedDataDir().string()),
+        options);
+    std::mt19937 rng(13);
+    std::vector<std::shared_ptr<const Clip>> clips;
+    std::vector<GroundTruth> truths;
+    std::vector<std::vector<int>> cuts;
+    std::set<std::string> behaviours;
+    for (int n = 0; n < 6; ++n) {
+        BehaviourSplice splice = splicer.next(rng);
+        std::vector<int> c;
+        for (size_t s = 1; s < splice.truth.segments.size(); ++s)
+            c.push_back(splice.truth.segments[s].firstFrame);
+        for (const auto& segment : splice.truth.segments)
+            behaviours.insert(segment.label);
+        cuts.push_back(c);
+        truths.push_back(splice.truth);
+        clips.push_back(std::make_shared<const Clip>(std::move(splice.clip)));
+    }
+    for (const bool trueCount : {false, true}) {
+        BehaviourLabelParams together;
+        together.behaviours = trueCount ? int(behaviours.size()) : 0;
+        const auto labels = LibraryBehaviours::groupClips(clips, cuts, SegmentationParams{}, together);
+        std::vector<std::vector<int>> apart;
+        int offset = 0;
+        for (size_t c = 0; c < clips.size(); ++c) {
+            BehaviourLabelParams alone;
+            if (trueCount) {
+                std::set<std::string> own;
+                for (const auto& segment : truths[c].segments)
+                    own.insert(segment.label);
+                alone.behaviours = int(own.size());
+            }
+            auto l = LibraryBehaviours::groupClips({clips[c]}, {cuts[c]}, SegmentationParams{}, alone)[0];
+            for (int& label : l)
+                label += offset;
+            offset = *std::max_element(l.begin(), l.end()) + 1;
+            apart.push_back(l);
+        }
+        const double ariTogether = timelineAri(truths, labels), ariApart = timelineAri(truths, apart);
+        std::cout << "6 Bandai splices (seed 13), true cuts, " << (trueCount ? "true count" : "count from the data")
+                  << ": ARI together " << ariTogether << ", apart " << ariApart << "\n";
+        EXPECT_GT(ariTogether, ariApart) << (trueCount ? "true count" : "count from the data");
+    }
 }
 
 } // namespace
