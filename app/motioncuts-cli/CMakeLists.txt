@@ -15,10 +15,12 @@ add_library(motioncuts_cli_commands STATIC
     evaluate_command.cpp
     evaluate_splices_command.cpp
     batch_command.cpp
+    library_command.cpp
+    export_library_command.cpp
     bench_command.cpp
     make_demo_command.cpp)
 target_include_directories(motioncuts_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motioncuts_cli_commands PUBLIC motioncuts::core CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(motioncuts_cli_commands PUBLIC motioncuts::core motioncuts::core_library CLI11::CLI11 nlohmann_json::nlohmann_json
     PRIVATE motioncuts::warnings)
 # --version reports the project's version, so it cannot drift from CMakeLists.txt.
 target_compile_definitions(motioncuts_cli_commands PRIVATE MOTIONCUTS_VERSION="${PROJECT_VERSION}")
