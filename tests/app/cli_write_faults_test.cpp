@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// motioncuts-cli's writing commands (export, segment, batch) run in-process through every
+// motioncuts-cli's writing commands (export, segment, batch, library, export-library) run in-process through every
 // injected fault (core/io/file_system.h's seam): exit code 1, a message naming the file and
 // the reason, and an output folder holding what it held before, never a partial export.
 #include "command_line.h"
@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -156,6 +157,57 @@ INSTANTIATE_TEST_SUITE_P(EveryCommandAndFault, CliWriteFaultsTest,
                                      ch = '_';
                              return name;
                          });
+
+// library and export-library through every fault: the library file keeps its previous
+// version, and an export into a folder holding an earlier one leaves it as it was.
+class CliLibraryWriteFaultsTest : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(CliLibraryWriteFaultsTest, LeaveTheLibraryFileAndTheExportAsTheyWere)
+{
+    test::TempDir dir;
+    const fs::path folder = dir.path() / "clips";
+    fs::create_directories(folder);
+    fs::copy_file(demoAmc(), folder / "demo.amc");
+    fs::copy_file(test::demoDataDir() / "demo.asf", folder / "demo.asf");
+    const fs::path file = dir.path() / "demo.mclib";
+    const std::vector<std::string> library{"library", folder.string(), "--out", file.string(), "--sigma", "60", "--k", "6"};
+    ASSERT_EQ(runCli(library).exitCode, 0);
+    const fs::path out = dir.path() / "out";
+    std::vector<std::string> exportArgs{"export-library", file.string(), "--out", out.string(), "--format", "both"};
+    ASSERT_EQ(runCli(exportArgs).exitCode, 0);
+    exportArgs.push_back("--force");
+    exportArgs.push_back("--fps");
+    exportArgs.push_back("60"); // other files than the earlier export's
+    const std::string libraryBefore = test::readAll(file);
+    const auto exportBefore = contents(out);
+    fs::last_write_time(folder / "demo.amc", fs::last_write_time(folder / "demo.amc") + std::chrono::seconds(3));
+
+    for (const char* aimAt : {"demo.mclib", "manifest.json"}) {
+        SCOPED_TRACE(aimAt);
+        FaultyFileSystem::Case fault = FaultyFileSystem::everyFault()[GetParam()];
+        for (FaultyFileSystem::Fault& f : fault.faults)
+            f.pathContains = aimAt;
+        FaultyFileSystem faults(fault.faults);
+        CliRun run;
+        {
+            ScopedFileSystem scope(faults);
+            run = runCli(std::string(aimAt) == "demo.mclib" ? library : exportArgs);
+        }
+        EXPECT_GE(faults.injected(), 1) << "the fault never fired";
+        EXPECT_EQ(run.exitCode, 1) << run.err;
+        EXPECT_NE(run.err.find("motioncuts-cli: cannot write '"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find(aimAt), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find(fault.reason), std::string::npos) << run.err;
+        EXPECT_TRUE(faults.liveTemporaries().empty());
+    }
+    EXPECT_EQ(test::readAll(file), libraryBefore);
+    const auto exportAfter = contents(out);
+    EXPECT_TRUE(exportAfter == exportBefore) << names(exportBefore) << "-> " << names(exportAfter);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryFault, CliLibraryWriteFaultsTest,
+                         ::testing::Range(size_t(0), FaultyFileSystem::everyFault().size()),
+                         [](const ::testing::TestParamInfo<size_t>& c) { return test::faultCaseName(c.param, true); });
 
 // What a new user saw: exporting a segment into a full disk said "the disk is full" but left
 // the ASF of the half-done export behind.
