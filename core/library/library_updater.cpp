@@ -7,6 +7,7 @@
 #include "core/library/parallel_for.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -109,7 +110,16 @@ LibraryState LibraryUpdater::update(const ClipLibrary& scanned, const LibrarySta
                              [&](const LibraryClip& c) { return c.relativePath == relative; });
     };
     std::vector<std::shared_ptr<const Clip>> clips(state.clips.size());
+    std::atomic<bool> cancelled{!reportProgress(options.progress, 0.0)};
+    size_t finished = 0;
+    auto finishedOne = [&] {
+        std::lock_guard lock(reportMutex);
+        if (!reportProgress(options.progress, double(++finished) / double(todo.size())))
+            cancelled = true;
+    };
     parallelFor(todo.size(), options.jobs, [&](size_t t) {
+        if (cancelled)
+            return; // the clips not started stay as they were
         LibraryClipState& record = state.clips[todo[t]];
         try {
             const auto clip = std::make_shared<const Clip>(load(foundOf(record.relativePath)));
@@ -131,7 +141,10 @@ LibraryState LibraryUpdater::update(const ClipLibrary& scanned, const LibrarySta
             markFailed(record, e.what());
             report(record.relativePath, "error", e.what());
         }
+        finishedOne();
     });
+    if (cancelled)
+        throw OperationCancelled{};
 
     // Behaviours across every segmented clip; hand-edited ones keep their labels.
     int firstFree = 0;

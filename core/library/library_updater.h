@@ -4,6 +4,7 @@
 #include "core/engine/segmentation_params.h"
 #include "core/library/clip_library.h"
 #include "core/library/library_state.h"
+#include "core/progress.h"
 #include "core/segment/behaviour_labels.h"
 
 #include <functional>
@@ -28,6 +29,10 @@ struct LibraryUpdateOptions {
     /// "segmented", "unchanged", "hand-edited" (kept), "error" (detail: the reason), "removed".
     /// Called from one thread at a time.
     std::function<void(const std::string& clip, const std::string& outcome, const std::string& detail)> report;
+    /// Fraction of the clips to segment that are done, in [0, 1], from one thread at a time;
+    /// returning false cancels: clips not started are not segmented and update() throws
+    /// OperationCancelled (the caller's previous state stays as it was).
+    ProgressCallback progress;
 };
 
 /// What an update did.
@@ -48,7 +53,8 @@ public:
     /// `scanned` is the folder as it is now, `previous` the state read from the library file
     /// (empty for a new library). Hand-edited clips keep their labels; behaviours found by the
     /// grouping are numbered after the largest hand-edited label, named "behaviour<label>"
-    /// unless the previous table named a hand-edited one.
+    /// unless the previous table named a hand-edited one. Throws OperationCancelled when
+    /// options.progress asks to stop.
     static LibraryState update(const ClipLibrary& scanned, const LibraryState& previous, const LibraryUpdateOptions& options,
                                LibraryUpdateSummary* summary = nullptr);
 

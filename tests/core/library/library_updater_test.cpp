@@ -116,6 +116,26 @@ TEST_F(LibraryUpdaterTest, SegmentsSkipsUnchangedAndKeepsHandEditedResults)
     EXPECT_EQ(fourth.find("demo_2.amc"), nullptr);
 }
 
+TEST_F(LibraryUpdaterTest, ProgressCountsTheClipsAndCancels)
+{
+    std::vector<double> fractions;
+    m_options.jobs = 1;
+    m_options.progress = [&](double f) {
+        fractions.push_back(f);
+        return true;
+    };
+    LibraryUpdateSummary summary;
+    update({}, summary);
+    EXPECT_EQ(fractions, (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0})); // four clips to read
+    fractions.clear();
+    m_options.progress = [&](double f) {
+        fractions.push_back(f);
+        return f < 0.25; // stop after the first clip
+    };
+    EXPECT_THROW(update({}, summary), OperationCancelled);
+    EXPECT_EQ(fractions, (std::vector<double>{0.0, 0.25}));
+}
+
 TEST_F(LibraryUpdaterTest, FileStampsTellAChange)
 {
     std::uintmax_t size = 0;
