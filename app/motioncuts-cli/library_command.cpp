@@ -63,8 +63,8 @@ int runLibrary(const LibraryOptions& options, std::ostream& out, std::ostream& e
     // Relative paths start at the folder as it was named; the file keeps it absolute, so the
     // library can be exported from anywhere.
     state.folder = fs::absolute(folder).lexically_normal().string();
-    if (!state.folder.empty() && state.folder.size() > 1 && state.folder.back() == '/')
-        state.folder.pop_back();
+    if (state.folder.size() > 1 && state.folder.back() == '/')
+        state.folder.pop_back(); // "DIR/" names the same folder as "DIR"
     LibraryFile::write(file, state, {/*overwrite=*/true});
     progress.finish();
 

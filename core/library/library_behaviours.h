@@ -48,7 +48,9 @@ public:
     /// with the features `params` describe. The features standardise every column over the
     /// clip they are computed on (FeatureExtractor), so clips of one layout are joined end to
     /// end (at the first clip's rate; others resampled by interpolatedMotion) and their
-    /// features computed once: every clip is then measured on the same scale. Rows within half
+    /// features computed once: every clip is then measured on the same scale. The join is read
+    /// with the first clip's skeleton: clips of one layout from different subjects (other bone
+    /// lengths or Acclaim axes) are measured approximately. Rows within half
     /// a feature window of a join (which mixes two clips) are left out of the samples where the
     /// segment is long enough. A layout of one clip gets exactly the features its segmentation
     /// used (SegmentationEngine::features). Memory grows with the total duration of a layout's
