@@ -10,6 +10,7 @@
 #include "ui/session/cut_state.h"
 #include "ui/session/project_file.h"
 
+#include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFileInfo>
@@ -57,6 +58,7 @@ struct LibraryDocument::Update {
     LibraryState state;
     LibraryUpdateSummary summary;
     QString error;
+    bool cancelled = false;
 };
 
 /// What one background export produced.
@@ -180,9 +182,10 @@ void LibraryDocument::update()
     emit updateStarted(total);
     LibraryUpdateOptions options;
     options.params = m_params;
+    options.behaviours.behaviours = m_behaviourCount;
     options.jobs = m_jobs > 0 ? m_jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     auto cancel = m_cancel;
-    options.keepGoing = [cancel] { return !cancel->load(); };
+    options.progress = [cancel](double) { return !cancel->load(); };
     auto done = std::make_shared<std::atomic<int>>(0);
     options.report = [this, cancel, done, total](const std::string& clip, const std::string& outcome, const std::string& detail) {
         const int count = ++*done;
@@ -197,6 +200,9 @@ void LibraryDocument::update()
         auto update = std::make_shared<Update>();
         try {
             update->state = LibraryUpdater::update(scanned, previous, options, &update->summary);
+        } catch (const OperationCancelled&) {
+            update->state = previous; // nothing of a cancelled update is kept
+            update->cancelled = true;
         } catch (const std::exception& error) {
             update->state = previous;
             update->error = QString::fromStdString(error.what());
@@ -235,10 +241,12 @@ void LibraryDocument::onUpdateFinished()
     m_state = std::move(next);
     save();
     emit stateChanged();
+    if (update->cancelled) {
+        emit updateFinished(tr("Cancelled: the library is as it was; Update segments it again."));
+        return;
+    }
     const LibraryUpdateSummary& s = update->summary;
-    const bool cancelled = m_cancel && m_cancel->load();
-    emit updateFinished(tr("%1%2 segmented, %3 unchanged, %4 hand-edited, %5 failed")
-                            .arg(cancelled ? tr("Cancelled: ") : QString())
+    emit updateFinished(tr("%1 segmented, %2 unchanged, %3 hand-edited, %4 failed")
                             .arg(s.segmented)
                             .arg(s.unchanged)
                             .arg(s.handEdited)

@@ -65,6 +65,9 @@ public:
     void waitForIdle();
     void setParams(const SegmentationParams& params) { m_params = params; }
     void setJobs(int jobs) { m_jobs = jobs; }
+    /// Behaviours the library's segments are grouped into (0: chosen from the data), e.g.
+    /// the number of distinct behaviours a ground truth names; applies from the next update.
+    void setBehaviourCount(int behaviours) { m_behaviourCount = behaviours; }
 
     const LibraryState& state() const { return m_state; }
     QString clipName(int clip) const;
@@ -116,6 +119,7 @@ private:
     LibraryState m_state;
     SegmentationParams m_params;
     int m_jobs = 0; ///< 0: every core
+    int m_behaviourCount = 0;
     QUndoStack* m_undo = nullptr;
     std::shared_ptr<std::atomic<bool>> m_cancel;
     QFutureWatcher<std::shared_ptr<Update>> m_watcher;

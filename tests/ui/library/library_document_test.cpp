@@ -86,9 +86,11 @@ TEST_F(LibraryDocumentTest, RenamingABehaviourNamesItInEveryClipAndUndoes)
     EXPECT_EQ(first.clips, 2);
     ASSERT_TRUE(library.renameBehaviour(first.label, QStringLiteral("walk")));
     for (const LibraryClipState& clip : library.state().clips)
-        for (int s = 0; s < clip.segmentCount(); ++s)
-            if (clip.labels[size_t(s)] == first.label)
+        for (int s = 0; s < clip.segmentCount(); ++s) {
+            if (clip.labels[size_t(s)] == first.label) {
                 EXPECT_EQ(clip.names[size_t(s)], "walk");
+            }
+        }
     // On disk too.
     const LibraryState saved = LibraryFile::read(libraryFile.toStdString());
     EXPECT_EQ(saved.behaviours.at(first.label), "walk");
@@ -140,4 +142,23 @@ TEST_F(LibraryDocumentTest, AFolderThatIsNotThereIsRefusedWithItsName)
     ASSERT_EQ(failed.count(), 1);
     EXPECT_TRUE(failed.first().first().toString().contains(QStringLiteral("missing")));
     EXPECT_FALSE(library.isOpen());
+}
+
+TEST_F(LibraryDocumentTest, CancellingAnUpdateLeavesTheLibraryAsItWas)
+{
+    LibraryDocument library;
+    library.setJobs(1);
+    QSignalSpy finished(&library, &LibraryDocument::updateFinished);
+    ASSERT_TRUE(library.open(folder.path(), libraryFile));
+    library.cancelUpdate(); // before the first clip is done
+    ASSERT_TRUE(finished.wait(240000));
+    EXPECT_TRUE(finished.first().first().toString().startsWith(QStringLiteral("Cancelled"))) << finished.first().first().toString().toStdString();
+    for (const LibraryClipState& clip : library.state().clips)
+        EXPECT_NE(clip.status, LibraryClipStatus::Error);
+    // Asked again, it finishes.
+    library.update();
+    finished.clear();
+    ASSERT_TRUE(finished.wait(240000));
+    ASSERT_EQ(library.state().clips.size(), 2u);
+    EXPECT_EQ(library.state().clips[1].status, LibraryClipStatus::Segmented);
 }

@@ -57,7 +57,13 @@ TEST_F(LibraryPaneTest, SegmentsAFolderRenamesABehaviourAcrossClipsAndExportsIt)
     }
     LibraryDocument* library = window->library();
     LibraryPane* pane = window->libraryPane();
+    // The ground truth of 86_01 and 86_09 names seven behaviours (walk, jump, punch, leg_kick,
+    // look_around, clap, stand_and_clap); told so, the grouping joins the walks of both. Left
+    // to choose, it keeps each trial's walks apart (README: the method's open problems).
+    library->setBehaviourCount(7);
     QSignalSpy finished(library, &LibraryDocument::updateFinished);
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
     ASSERT_TRUE(window->openLibrary(folder));
     EXPECT_TRUE(window->libraryDock()->isVisible());
     EXPECT_FALSE(QFile::exists(folder + QStringLiteral("/library.mclib")));
@@ -89,18 +95,21 @@ TEST_F(LibraryPaneTest, SegmentsAFolderRenamesABehaviourAcrossClipsAndExportsIt)
     EXPECT_EQ(clips->model()->rowCount(), 2); // both clips have it
     QTest::mouseDClick(behaviours->viewport(), Qt::LeftButton, Qt::NoModifier, cellCentre(behaviours, name));
     QWidget* editor = QApplication::focusWidget();
-    ASSERT_TRUE(qobject_cast<QLineEdit*>(editor));
+    ASSERT_TRUE(qobject_cast<QLineEdit*>(editor)) << "focus: " << (editor ? editor->metaObject()->className() : "none")
+                                                  << ", cell " << behaviours->visualRect(name).width() << "x"
+                                                  << behaviours->visualRect(name).height() << ", table visible " << behaviours->isVisible();
     QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
     QTest::keyClicks(editor, QStringLiteral("walk"));
     QTest::keyClick(editor, Qt::Key_Return);
     QTest::qWait(50);
     int renamed = 0;
     for (const LibraryClipState& clip : library->state().clips)
-        for (int s = 0; s < clip.segmentCount(); ++s)
+        for (int s = 0; s < clip.segmentCount(); ++s) {
             if (clip.labels[size_t(s)] == shared) {
                 EXPECT_EQ(clip.names[size_t(s)], "walk");
                 ++renamed;
             }
+        }
     EXPECT_GE(renamed, 2);
     EXPECT_EQ(LibraryFile::read(library->libraryFile().toStdString()).behaviours.at(shared), "walk");
 
