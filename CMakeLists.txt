@@ -21,6 +21,7 @@ option(MOTIONCUTS_INSTALL "Generate install rules (cmake --install, cpack)" ${PR
 option(MOTIONCUTS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(MOTIONCUTS_BUILD_PYTHON "Build the Python module (pybind11; Debian pybind11-dev python3-dev) and its pytest tests" OFF)
 option(MOTIONCUTS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(MOTIONCUTS_STATIC_CLI "Link motioncuts-cli statically (Linux): no dynamic loading at start-up; off for sanitizer builds" OFF)
 option(MOTIONCUTS_NATIVE_ARCH "Optimise for the building machine's CPU (-march=native); off for binaries that run elsewhere" OFF)
 set(MOTIONCUTS_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Folder holding the real CMU clips (cmu/86, cmu/other); tests skip without it")

@@ -28,3 +28,9 @@ add_library(motioncuts::cli_commands ALIAS motioncuts_cli_commands)
 
 add_executable(motioncuts-cli main.cpp)
 target_link_libraries(motioncuts-cli PRIVATE motioncuts_cli_commands motioncuts::warnings)
+# Start-up: a dynamically linked binary spends ~3 ms (2-core EPYC VM) before main() loading
+# libstdc++ and resolving its symbols; linked statically, `--version` costs about what
+# /bin/true costs. The release presets turn this on; the test and sanitizer builds do not.
+if(MOTIONCUTS_STATIC_CLI AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(motioncuts-cli PRIVATE -static)
+endif()
