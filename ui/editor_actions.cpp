@@ -134,6 +134,16 @@ void EditorActions::buildMenus(QMainWindow* window)
     tools->addAction(rerun);
 }
 
+QString EditorActions::shortcutTable(const QList<QAction*>& actions)
+{
+    QStringList rows;
+    for (QAction* action : actions)
+        if (!action->shortcut().isEmpty())
+            rows << QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                        .arg(action->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(), action->statusTip().toHtmlEscaped());
+    return QStringLiteral("<table cellspacing=4>%1</table>").arg(rows.join(QString()));
+}
+
 QList<QAction*> EditorActions::clipActions() const
 {
     return {save, saveAs, exportSegments, addCut, play, stepBack, stepForward, previousCut, nextCut, loop, rerun, rename};

@@ -59,6 +59,9 @@ public:
     QMenu* recentMenu = nullptr; ///< File ▸ Open Recent (after buildMenus)
     QMenu* viewMenu = nullptr;   ///< View: the panes' toggles are appended by the window
 
+    /// Every action of `actions` that has a shortcut, as an HTML table (Help ▸ Keyboard Shortcuts).
+    static QString shortcutTable(const QList<QAction*>& actions);
+
     /// Actions whose command needs an open clip.
     QList<QAction*> clipActions() const;
 };

@@ -3,7 +3,6 @@
 
 #include "core/skeleton/clip.h"
 #include "ui/dialogs/export_dialog.h"
-#include "ui/dialogs/export_folder.h"
 #include "ui/dialogs/user_dialogs.h"
 #include "ui/editor_actions.h"
 #include "ui/library/library_document.h"
@@ -16,9 +15,6 @@
 #include "ui/session/cut_document.h"
 #include "ui/session/editor_session.h"
 #include "ui/session/session_recovery.h"
-#include "ui/workers/segment_exporter.h"
-#include "ui/workers/segmentation_output.h"
-#include "ui/workers/segmentation_worker.h"
 #include "ui/views/cut_drag_controller.h"
 #include "ui/views/msg_heatmap.h"
 #include "ui/views/pane_scroll_area.h"
@@ -31,8 +27,11 @@
 #include "ui/views/spin_box_focus_guard.h"
 #include "ui/views/timeline_widget.h"
 #include "ui/views/transport_bar.h"
+#include "ui/workers/segmentation_output.h"
+#include "ui/workers/segmentation_worker.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
@@ -43,12 +42,10 @@
 #include <QMenu>
 #include <QMimeData>
 #include <QProgressBar>
-#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableView>
-#include <QApplication>
 #include <QUndoGroup>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -65,13 +62,6 @@ constexpr int StatusTimeout = 6000;
 /// became a dock; 3: all panes nested in one area; 4: the library), so an older layout is ignored instead of
 /// leaving a pane nowhere.
 constexpr int LayoutVersion = 4; // 4: the library pane
-
-bool isOpenable(const QString& path)
-{
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    return suffix == QLatin1String("amc") || suffix == QLatin1String("bvh") || suffix == QLatin1String("mcproj")
-        || suffix == QLatin1String("csv") || suffix == QLatin1String("txt");
-}
 
 } // namespace
 
@@ -612,44 +602,12 @@ void MainWindow::openGroundTruthDialog()
 
 void MainWindow::exportDialog()
 {
-    if (!m_session->hasClip())
-        return;
-    ExportDialog dialog(ExportFolder::suggestion(m_session->trialName()), m_session->cuts()->segmentCount(),
-                        int(m_segmentList->selectedSegments().size()), this);
-    if (m_session->clip()->format == ClipFormat::Bvh)
-        dialog.setAmcUnavailable(tr("A BVH skeleton cannot be written as an ASF: its joints' children may start anywhere."));
-    if (dialog.exec() != QDialog::Accepted)
-        return;
-    ExportFolder::remember(dialog.folder());
-    ExportRequest request = m_session->exportRequest(dialog.folder(), dialog.selectedOnly() ? selectedSegments() : std::vector<int>{});
-    request.amc = dialog.amc();
-    request.bvh = dialog.bvh();
-    request.cutsCsv = dialog.cutsCsv();
-    request.cutsJson = dialog.cutsJson();
-    request.audacity = dialog.audacity();
-    if (!m_session->startExport(request))
-        return;
-    SegmentExporter* exporter = m_session->exporter();
-    auto* progress = new QProgressDialog(tr("Exporting segments…"), tr("Cancel"), 0, 0, this);
-    progress->setWindowModality(Qt::WindowModal);
-    progress->setMinimumDuration(300);
-    progress->setAttribute(Qt::WA_DeleteOnClose);
-    connect(exporter, &SegmentExporter::progress, progress, [progress](int done, int total) {
-        progress->setMaximum(total);
-        progress->setValue(done);
-    });
-    connect(progress, &QProgressDialog::canceled, exporter, &SegmentExporter::cancel);
-    connect(exporter, &SegmentExporter::finished, progress, &QProgressDialog::close);
+    ExportDialog::exportSegments(m_session, selectedSegments(), this);
 }
 
 void MainWindow::showShortcuts()
 {
-    QStringList rows;
-    for (QAction* action : actions())
-        if (!action->shortcut().isEmpty())
-            rows << QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
-                        .arg(action->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(), action->statusTip().toHtmlEscaped());
-    m_dialogs->showInformation(this, tr("Keyboard Shortcuts"), QStringLiteral("<table cellspacing=4>%1</table>").arg(rows.join(QString())));
+    m_dialogs->showInformation(this, tr("Keyboard Shortcuts"), EditorActions::shortcutTable(actions()));
 }
 
 void MainWindow::showAbout()
@@ -721,7 +679,7 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event)
     if (!event->mimeData()->hasUrls())
         return;
     for (const QUrl& url : event->mimeData()->urls())
-        if (url.isLocalFile() && isOpenable(url.toLocalFile())) {
+        if (url.isLocalFile() && EditorSession::canOpen(url.toLocalFile())) {
             event->acceptProposedAction();
             return;
         }
@@ -729,20 +687,11 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 
 void MainWindow::dropEvent(QDropEvent* event)
 {
-    // Clips and projects first, so a dropped clip + ground truth pair is matched to the new clip.
     QStringList paths;
     for (const QUrl& url : event->mimeData()->urls())
         if (url.isLocalFile())
             paths << url.toLocalFile();
-    std::stable_sort(paths.begin(), paths.end(), [](const QString& a, const QString& b) {
-        auto rank = [](const QString& p) {
-            const QString s = QFileInfo(p).suffix().toLower();
-            return s == QLatin1String("amc") || s == QLatin1String("bvh") || s == QLatin1String("mcproj") ? 0 : 1;
-        };
-        return rank(a) < rank(b);
-    });
-    for (const QString& path : paths)
-        m_session->openAny(path);
+    m_session->openAll(paths);
     event->acceptProposedAction();
 }
 

@@ -109,6 +109,8 @@ def _broken_cases():
         if line.startswith("#") or not line.strip():
             continue
         name, expected_line, substring = line.split("\t")
+        if name.endswith(".mclib"):
+            continue  # library files: the CLI's and the editor's (broken_file_corpus_test), not the module's
         yield pytest.param(name, int(expected_line), substring, id=name)
 
 

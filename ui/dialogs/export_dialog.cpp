@@ -1,6 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "ui/dialogs/export_dialog.h"
 
+#include "core/skeleton/clip.h"
+#include "ui/dialogs/export_folder.h"
+#include "ui/session/cut_document.h"
+#include "ui/session/editor_session.h"
+#include "ui/workers/segment_exporter.h"
+
+#include <QProgressDialog>
+
 #include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -130,6 +138,38 @@ void ExportDialog::exportPressed()
     s.setValue(QStringLiteral("export/json"), cutsJson());
     s.setValue(QStringLiteral("export/audacity"), audacity());
     accept();
+}
+
+bool ExportDialog::exportSegments(EditorSession* session, const std::vector<int>& selected, QWidget* parent)
+{
+    if (!session->hasClip())
+        return false;
+    ExportDialog dialog(ExportFolder::suggestion(session->trialName()), session->cuts()->segmentCount(), int(selected.size()), parent);
+    if (session->clip()->format == ClipFormat::Bvh)
+        dialog.setAmcUnavailable(tr("A BVH skeleton cannot be written as an ASF: its joints' children may start anywhere."));
+    if (dialog.exec() != QDialog::Accepted)
+        return false;
+    ExportFolder::remember(dialog.folder());
+    ExportRequest request = session->exportRequest(dialog.folder(), dialog.selectedOnly() ? selected : std::vector<int>{});
+    request.amc = dialog.amc();
+    request.bvh = dialog.bvh();
+    request.cutsCsv = dialog.cutsCsv();
+    request.cutsJson = dialog.cutsJson();
+    request.audacity = dialog.audacity();
+    if (!session->startExport(request))
+        return false;
+    SegmentExporter* exporter = session->exporter();
+    auto* progress = new QProgressDialog(tr("Exporting segments…"), tr("Cancel"), 0, 0, parent);
+    progress->setWindowModality(Qt::WindowModal);
+    progress->setMinimumDuration(300);
+    progress->setAttribute(Qt::WA_DeleteOnClose);
+    connect(exporter, &SegmentExporter::progress, progress, [progress](int done, int total) {
+        progress->setMaximum(total);
+        progress->setValue(done);
+    });
+    connect(progress, &QProgressDialog::canceled, exporter, &SegmentExporter::cancel);
+    connect(exporter, &SegmentExporter::finished, progress, &QProgressDialog::close);
+    return true;
 }
 
 } // namespace motioncuts

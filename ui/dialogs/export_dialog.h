@@ -3,11 +3,15 @@
 
 #include <QDialog>
 
+#include <vector>
+
 class QCheckBox;
 class QLabel;
 class QLineEdit;
 
 namespace motioncuts {
+
+class EditorSession;
 
 /// Asks where and what to export: motion files (AMC + ASF, BVH) for every or the selected
 /// segments, and the cut list as CSV, JSON and Audacity labels. By default every segment in
@@ -15,6 +19,10 @@ namespace motioncuts {
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
+    /// Asks how to export the session's clip (`selected`: the segments the list has
+    /// selected), then starts the export with a progress dialog. False when nothing started.
+    static bool exportSegments(EditorSession* session, const std::vector<int>& selected, QWidget* parent);
+
     /// `selectedCount` 0 disables "only selected segments".
     ExportDialog(const QString& folder, int segmentCount, int selectedCount, QWidget* parent = nullptr);
 

@@ -122,6 +122,24 @@ bool EditorSession::openAny(const QString& path)
     return false;
 }
 
+bool EditorSession::canOpen(const QString& path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("amc") || suffix == QLatin1String("bvh") || suffix == QLatin1String("mcproj")
+        || suffix == QLatin1String("csv") || suffix == QLatin1String("txt");
+}
+
+void EditorSession::openAll(QStringList paths)
+{
+    auto rank = [](const QString& p) {
+        const QString s = QFileInfo(p).suffix().toLower();
+        return s == QLatin1String("amc") || s == QLatin1String("bvh") || s == QLatin1String("mcproj") ? 0 : 1;
+    };
+    std::stable_sort(paths.begin(), paths.end(), [&](const QString& a, const QString& b) { return rank(a) < rank(b); });
+    for (const QString& path : paths)
+        openAny(path);
+}
+
 bool EditorSession::openClip(const QString& clipPath, const QString& skeletonPath)
 {
     return startOpen(clipPath, skeletonPath, std::make_unique<PendingOpen>());

@@ -61,6 +61,11 @@ public:
     bool openGroundTruth(const QString& path);
     /// Opens whatever `path` is (clip, project, ground truth), by extension.
     bool openAny(const QString& path);
+    /// Several files at once (a drop): clips and projects first, so a clip and its ground
+    /// truth dropped together are matched.
+    void openAll(QStringList paths);
+    /// Whether openAny() knows the kind of `path` (by extension).
+    static bool canOpen(const QString& path);
     /// A project held elsewhere (a crash-recovery copy, a library's clip): opened like
     /// openProject(), with `projectPath` (may be empty) as its save location; `unsaved`
     /// (recovery) counts it as modified until saved.

@@ -56,6 +56,10 @@ QVariant SegmentListModel::data(const QModelIndex& index, int role) const
     if (!index.isValid() || !checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
         return {};
     const int s = index.row();
+    // Whoever hears CutDocument::changed before this model may repaint the window (the F1
+    // bar does), so a view can ask for rows the document no longer has: nothing to show.
+    if (s >= documentRows())
+        return {};
     const int first = m_document->segmentFirst(s);
     const int last = m_document->segmentLast(s);
     switch (role) {
