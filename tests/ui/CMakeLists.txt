@@ -47,3 +47,7 @@ motioncuts_add_ui_test(ui_main_window_test NEEDS_DISPLAY SOURCES main_window_tes
 motioncuts_add_ui_test(ui_main_window_size_test NEEDS_DISPLAY SOURCES main_window_size_test.cpp)
 
 add_subdirectory(views)
+
+# The seeded GUI soak (issue 15): MOTIONCUTS_SOAK_SEED / MOTIONCUTS_SOAK_ACTIONS; the long
+# run is tests/soak/run_long_soak.sh.
+motioncuts_add_ui_test(ui_gui_soak_test NEEDS_DISPLAY SOURCES soak/gui_soak_test.cpp)
