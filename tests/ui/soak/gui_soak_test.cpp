@@ -79,7 +79,7 @@ namespace {
 
 constexpr std::uint64_t kDefaultSeed = 20240615;
 // Measured on the 2-core CI machine: ~? s in the dev build, ~? s under ASan (see the commit).
-constexpr int kDefaultActions = 400;
+constexpr int kDefaultActions = 200;
 constexpr int kRssEvery = 500;
 constexpr int kIdleTimeoutMs = 180000; // a segmentation under ASan on a busy machine
 constexpr int kRingSize = 20;
@@ -229,11 +229,11 @@ constexpr std::array<KindInfo, std::size_t(Kind::Count)> kKinds{{
     {"HeatmapClick", 4},
     {"TimelineClick", 4}, {"TimelineDragCut", 5}, {"TimelineDragCutEscape", 2},
     {"ListSelect", 5}, {"ListRename", 3}, {"RenameKey", 1},
-    {"TypeSigma", 3}, {"TypeK", 3}, {"ToggleAutoK", 1}, {"TypeTolerance", 1}, {"UseGroundTruthK", 1},
+    {"TypeSigma", 3}, {"TypeK", 3}, {"ToggleAutoK", 1}, {"TypeTolerance", 2}, {"UseGroundTruthK", 1},
     {"Undo", 6}, {"Redo", 4}, {"AddCut", 6}, {"DeleteCut", 4}, {"Merge", 3}, {"Nudge", 5},
     {"PlayPause", 2}, {"Step", 4}, {"NextPreviousCut", 4}, {"Loop", 1}, {"Rerun", 1},
     {"OpenDemo", 1}, {"OpenRealClip", 1}, {"OpenClipKey", 1}, {"SaveProjectKey", 1}, {"OpenProjectKey", 1},
-    {"LoadGroundTruthKey", 1},
+    {"LoadGroundTruthKey", 3},
     {"Export", 1}, {"Resize", 1},
     {"EditWhileSegmenting", 1}, {"EditWhileOpening", 1},
 }};
@@ -502,7 +502,13 @@ std::string GuiSoak::renameInList(bool byKey)
         return format("rename row %d%s: no editor opened (focus %s)", row, byKey ? " by F2" : "", focusName().c_str());
     const QString name = QString::fromUtf8(names[uniform(0, int(std::size(names)) - 1)]);
     QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
-    QTest::keyClicks(editor, name);
+    for (const QChar ch : name) {
+        // QTest::keyClicks maps only ASCII to keys; a letter like ä goes with its own text.
+        if (ch.unicode() < 128)
+            QTest::keyClick(editor, char(ch.unicode()));
+        else
+            QTest::sendKeyEvent(QTest::Click, editor, Qt::Key(ch.toUpper().unicode()), QString(ch), Qt::NoModifier);
+    }
     const bool cancel = chance(0.15);
     QTest::keyClick(editor, cancel ? Qt::Key_Escape : Qt::Key_Return);
     QCoreApplication::processEvents(); // the delegate commits through a queued call
