@@ -59,6 +59,7 @@
 #include <algorithm>
 #include <array>
 #include <csignal>
+#include <execinfo.h>
 #include <cstdarg>
 #include <cstdint>
 #include <cstdio>
@@ -149,6 +150,10 @@ extern "C" void onFatalSignal(int signal)
         writeRaw(g_ring.entries[std::size_t(i % kRingSize)].data());
         writeRaw("\n");
     }
+    // Where it crashed: `addr2line -Cfe <binary> <offset>` turns the (+0x...) offsets into lines.
+    writeRaw("  backtrace:\n");
+    void* frames[64];
+    backtrace_symbols_fd(frames, backtrace(frames, 64), STDERR_FILENO);
     std::signal(signal, SIG_DFL);
     std::raise(signal);
 }
