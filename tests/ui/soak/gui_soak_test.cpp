@@ -42,6 +42,8 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QHeaderView>
+#include <QItemSelectionModel>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -79,8 +81,9 @@ using namespace motioncuts;
 namespace {
 
 constexpr std::uint64_t kDefaultSeed = 20240615;
-// Measured on the 2-core CI machine: ~? s in the dev build, ~? s under ASan (see the commit).
-constexpr int kDefaultActions = 200;
+// Measured on a shared 2-core machine (load 3-6): 200 actions took 30-40 s in the dev build
+// and 65 s under ASan+UBSan; 250 keeps the dev run under ~60 s and ASan under ~2 min.
+constexpr int kDefaultActions = 250;
 constexpr int kRssEvery = 500;
 constexpr int kIdleTimeoutMs = 180000; // a segmentation under ASan on a busy machine
 constexpr int kRingSize = 20;
@@ -932,10 +935,17 @@ std::string GuiSoak::checkInvariants()
 // bar); MOTIONCUTS_SOAK_KNOWN_BUGS=1 turns this off (and runs the KnownBug tests).
 bool knownBugsRequested() { return envNumber("MOTIONCUTS_SOAK_KNOWN_BUGS", 0) != 0; }
 
+// A second road to the same stale rows (seed 7, action 3884): CutDocument::changed ->
+// evaluate() -> evaluationChanged -> MainWindow::updateOverlay() ->
+// SegmentListView::setCurrentSegment() -> QItemSelectionModel::setCurrentIndex(), and the
+// header, whose columns resize to their contents, asks every (stale) row for its size hint
+// at once. No ground truth is needed: reopening a clip while a later segment is current
+// crashes. The soak sidesteps it by letting the user-resizable columns keep their width.
 void avoidStaleRowPaint(MainWindow* window)
 {
     for (QProgressBar* bar : window->groundTruthPanel()->findChildren<QProgressBar*>())
         bar->setUpdatesEnabled(false);
+    window->segmentList()->table()->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
 }
 
 // --- The test -----------------------------------------------------------------------------
@@ -1090,10 +1100,14 @@ protected:
         params.autoK = false;
         window->session()->setParams(params);
         openDemoAndWait();
-        ASSERT_TRUE(window->session()->openGroundTruth(demoTruth()));
-        ASSERT_GE(window->session()->cuts()->segmentCount(), 3);
-        ASSERT_TRUE(window->groundTruthDock()->isVisible());
+        ASSERT_GE(window->session()->cuts()->segmentCount(), 4);
         QTest::qWait(50); // everything painted once
+    }
+    void loadGroundTruth()
+    {
+        ASSERT_TRUE(window->session()->openGroundTruth(demoTruth()));
+        ASSERT_TRUE(window->groundTruthDock()->isVisible());
+        QTest::qWait(50);
     }
 };
 
@@ -1101,6 +1115,7 @@ TEST_F(KnownBugTest, TheSegmentListNeverReportsMoreRowsThanTheDocumentHasSegment
 {
     // Whoever is told about a cut change first (here: the scores) may paint the whole window;
     // the segment list must then already agree with the document.
+    loadGroundTruth();
     int worst = 0;
     QObject::connect(window->session(), &EditorSession::evaluationChanged, window.get(), [&] {
         worst = std::max(worst, window->segmentModel()->rowCount() - window->session()->cuts()->segmentCount());
@@ -1110,11 +1125,38 @@ TEST_F(KnownBugTest, TheSegmentListNeverReportsMoreRowsThanTheDocumentHasSegment
                            "being delivered: data() would read CutDocument::segmentFirst() out of range";
 }
 
+TEST_F(KnownBugTest, ReopeningTheClipWhileALaterSegmentIsCurrentDoesNotDriveTheListWithStaleRows)
+{
+    // The soak's second crash (seed 7, action 3884: SIGSEGV in CutDocument::segmentFirst from
+    // SegmentListModel::data from QStyledItemDelegate::sizeHint from QTableView::
+    // sizeHintForColumn from QHeaderView::visualRegionForSelection from
+    // QItemSelectionModel::setCurrentIndex from SegmentListView::setCurrentSegment from
+    // MainWindow::updateOverlay from evaluate() during CutDocument::reset) needs the header
+    // to lay out its contents at that moment, which depends on timing. What it rests on is
+    // deterministic: while the new clip's document is being announced, the window moves the
+    // list's current row while the model still has the old clip's rows.
+    ASSERT_FALSE(window->session()->groundTruth()); // no ground truth needed
+    QTableView* table = window->segmentList()->table();
+    const QRect cell = table->visualRect(window->segmentModel()->index(3, SegmentListModel::StartColumn));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center()); // segment 4 is current
+    ASSERT_EQ(window->currentSegment(), 3);
+    int worst = 0;
+    QObject::connect(table->selectionModel(), &QItemSelectionModel::currentChanged, window.get(), [&] {
+        worst = std::max(worst, window->segmentModel()->rowCount() - window->session()->cuts()->segmentCount());
+    });
+    QSignalSpy opened(window->session(), &EditorSession::clipOpened);
+    ASSERT_TRUE(window->session()->openClip(demoClip()));
+    ASSERT_TRUE(opened.wait(kIdleTimeoutMs));
+    EXPECT_EQ(worst, 0) << "the segment list's current row was moved while its model had " << worst
+                        << " more rows than the document has segments (the header may then ask data() for all of them)";
+}
+
 TEST_F(KnownBugTest, ReopeningTheClipWithAGroundTruthLoadedDoesNotPaintStaleRows)
 {
     // Crashes (SIGSEGV in CutDocument::segmentFirst from SegmentListModel::data from
     // QTableView::paintEvent from QProgressBar::setValue in GroundTruthPanel::showScores)
     // while the bug is there: the reset document has no cuts, the model still 6 rows.
+    loadGroundTruth();
     // The table is dirty when the read ends (as after any edit made while reading): the
     // session says so just before it installs the clip.
     QObject::connect(window->session(), &EditorSession::openingChanged, window.get(), [this](bool opening) {
