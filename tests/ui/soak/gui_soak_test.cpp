@@ -82,7 +82,8 @@ namespace {
 
 constexpr std::uint64_t kDefaultSeed = 20240615;
 // Measured on a shared 2-core machine (load 3-6): 200 actions took 30-40 s in the dev build
-// and 65 s under ASan+UBSan; 250 keeps the dev run under ~60 s and ASan under ~2 min.
+// and 65 s under ASan+UBSan; 250 took 95 s under ASan beside another soak, so the dev run
+// stays under ~60 s and the ASan one under ~2 min.
 constexpr int kDefaultActions = 250;
 constexpr int kRssEvery = 500;
 constexpr int kIdleTimeoutMs = 180000; // a segmentation under ASan on a busy machine
@@ -930,7 +931,7 @@ std::string GuiSoak::checkInvariants()
 // (QWidget::repaint()). That synchronous paint flushes every dirty widget of the window,
 // the segment table included, while the model still reports the old row count: data()
 // then reads CutDocument::segmentFirst() past the end of the cuts (a crash when the new
-// clip's document has no cuts). See the two KnownBug tests below. Until it is fixed in
+// clip's document has no cuts). See the KnownBug tests below. Until it is fixed in
 // ui/, the soak keeps the F1 bar from repainting synchronously (updates disabled on that one
 // bar); MOTIONCUTS_SOAK_KNOWN_BUGS=1 turns this off (and runs the KnownBug tests).
 bool knownBugsRequested() { return envNumber("MOTIONCUTS_SOAK_KNOWN_BUGS", 0) != 0; }
@@ -1007,7 +1008,7 @@ TEST_F(GuiSoakTest, SeededRandomActionsKeepEveryInvariant)
     if (!knownBugsRequested())
         avoidStaleRowPaint(window.get());
     std::printf("GUI soak: %s\n", knownBugsRequested() ? "known bugs NOT worked around (MOTIONCUTS_SOAK_KNOWN_BUGS=1)"
-                                                        : "working around the known stale-segment-rows paint bug (F1 bar updates off)");
+                                                        : "working around the known stale-segment-rows bug (F1 bar updates off, list columns not resized to contents)");
     GuiSoak soak(window.get(), &dialogs, seed, folder.path());
     openDemoAndWait();
     ASSERT_TRUE(soak.waitIdle());
