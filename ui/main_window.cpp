@@ -437,6 +437,7 @@ void MainWindow::updateOverlay()
     overlay.lastFrame = cuts->lastFrame();
     overlay.cuts = cuts->cuts();
     overlay.labels = cuts->state().labels;
+    overlay.names = cuts->state().names;
     overlay.groundTruthCuts = m_session->groundTruthCuts();
     if (const auto& evaluation = m_session->evaluation())
         overlay.cutMatched = evaluation->reportedMatched;

@@ -72,3 +72,7 @@ add_dependencies(ui_session_recovery_test editing_session_child)
 # The clip library: the document without a window, then the pane driven as a user does.
 motioncuts_add_ui_test(ui_library_document_test SOURCES library/library_document_test.cpp)
 motioncuts_add_ui_test(ui_library_pane_test NEEDS_DISPLAY SOURCES library/library_pane_test.cpp)
+
+# The seeded GUI soak (issue 15): MOTIONCUTS_SOAK_SEED / MOTIONCUTS_SOAK_ACTIONS; the long
+# run is tests/soak/run_long_soak.sh.
+motioncuts_add_ui_test(ui_gui_soak_test NEEDS_DISPLAY SOURCES soak/gui_soak_test.cpp)

@@ -12,13 +12,14 @@ BehaviourModel::BehaviourModel(LibraryDocument* library, QObject* parent)
 {
     connect(m_library, &LibraryDocument::stateChanged, this, [this] {
         beginResetModel();
+        m_behaviours = m_library->behaviours();
         endResetModel();
     });
 }
 
 int BehaviourModel::rowCount(const QModelIndex& parent) const
 {
-    return parent.isValid() ? 0 : int(m_library->behaviours().size());
+    return parent.isValid() ? 0 : int(m_behaviours.size());
 }
 
 int BehaviourModel::columnCount(const QModelIndex& parent) const
@@ -28,10 +29,9 @@ int BehaviourModel::columnCount(const QModelIndex& parent) const
 
 QVariant BehaviourModel::data(const QModelIndex& index, int role) const
 {
-    const auto behaviours = m_library->behaviours();
-    if (!index.isValid() || index.row() >= int(behaviours.size()))
+    if (!index.isValid() || index.row() >= int(m_behaviours.size()))
         return {};
-    const LibraryDocument::Behaviour& b = behaviours[size_t(index.row())];
+    const LibraryDocument::Behaviour& b = m_behaviours[size_t(index.row())];
     if (role == LabelRole)
         return b.label;
     if (role == Qt::DecorationRole && index.column() == NameColumn)

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "ui/library/library_document.h"
+
 #include <QAbstractTableModel>
 
-namespace motioncuts {
+#include <vector>
 
-class LibraryDocument;
+namespace motioncuts {
 
 /// The behaviours of a library (LibraryDocument::behaviours()): name, segments, clips and
 /// total duration. Editing a name renames the behaviour in every clip (undoable).
@@ -26,6 +28,7 @@ public:
 
 private:
     LibraryDocument* m_library;
+    std::vector<LibraryDocument::Behaviour> m_behaviours; ///< recounted once per library change, not per cell
 };
 
 } // namespace motioncuts

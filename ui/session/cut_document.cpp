@@ -20,6 +20,7 @@ void CutDocument::reset(int firstFrame, int lastFrame)
 {
     if (lastFrame < firstFrame)
         throw std::invalid_argument("CutDocument::reset: lastFrame < firstFrame");
+    emit aboutToChange(1);
     m_firstFrame = firstFrame;
     m_lastFrame = lastFrame;
     m_state = CutState{{}, {0}, {defaultName(0)}};
@@ -86,6 +87,7 @@ void CutDocument::setState(CutState state)
     normalise(state);
     if (state == m_state)
         return;
+    emit aboutToChange(state.segmentCount());
     m_state = std::move(state);
     emit changed();
 }

@@ -67,6 +67,9 @@ public:
     static QString defaultName(int label);
 
 signals:
+    /// Before any change, with the segment count after it: item models that must announce a
+    /// new row count before it is visible (Qt's begin/end protocol) start here.
+    void aboutToChange(int segmentCount);
     /// Any change at all; views re-read the whole state (it is small).
     void changed();
     void handEditedChanged(bool edited);

@@ -11,6 +11,14 @@ SegmentListModel::SegmentListModel(CutDocument* document, QObject* parent)
     , m_document(document)
     , m_rows(documentRows())
 {
+    // The row count changes inside one reset that opens before the document changes, so
+    // whoever hears CutDocument::changed first (and repaints) never sees stale rows.
+    connect(document, &CutDocument::aboutToChange, this, [this](int segments) {
+        if (!m_resetting && segments != m_rows) {
+            beginResetModel();
+            m_resetting = true;
+        }
+    });
     connect(document, &CutDocument::changed, this, &SegmentListModel::documentChanged);
 }
 
@@ -30,6 +38,12 @@ int SegmentListModel::documentRows() const
 void SegmentListModel::documentChanged()
 {
     const int rows = documentRows();
+    if (m_resetting) {
+        m_rows = rows;
+        m_resetting = false;
+        endResetModel();
+        return;
+    }
     if (rows == m_rows) {
         // Same rows (a moved cut or a rename): keep selection and editors alive.
         if (rows > 0)
@@ -43,7 +57,8 @@ void SegmentListModel::documentChanged()
 
 int SegmentListModel::rowCount(const QModelIndex& parent) const
 {
-    return parent.isValid() ? 0 : m_rows;
+    // Inside the reset the document already holds the new cuts: report those.
+    return parent.isValid() ? 0 : m_resetting ? documentRows() : m_rows;
 }
 
 int SegmentListModel::columnCount(const QModelIndex& parent) const

@@ -41,6 +41,7 @@ private:
     CutDocument* m_document;
     double m_fps = 120.0;
     int m_rows = 0;
+    bool m_resetting = false; ///< between the document's aboutToChange and changed
     std::function<void(int, const QString&)> m_rename;
 };
 

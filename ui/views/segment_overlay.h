@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <QStringList>
+
 #include <cstddef>
 #include <vector>
 
@@ -16,6 +18,7 @@ struct SegmentOverlay {
     int firstFrame = 1, lastFrame = 1;  ///< clip range, source frame numbers, inclusive
     std::vector<int> cuts;              ///< first frame of each new segment (sorted ascending)
     std::vector<int> labels;            ///< colour index per segment (cuts.size() + 1 entries)
+    QStringList names;                  ///< behaviour name per segment, drawn on its strip; may be empty
     std::vector<int> groundTruthCuts;   ///< human cuts, source frames; may be empty
     std::vector<bool> cutMatched;       ///< per cut: matched a ground-truth cut (may be empty)
     int selectedSegment = -1;           ///< segment index highlighted in every view, or -1
@@ -32,6 +35,7 @@ struct SegmentOverlay {
         while (s < int(cuts.size()) && frame >= cuts[std::size_t(s)]) ++s;
         return s;
     }
+    QString nameOf(int s) const { return names.value(s); }
     /// Colour label of segment `s`: labels[s] when given, else the segment index itself.
     int labelOf(int s) const { return s >= 0 && s < int(labels.size()) ? labels[std::size_t(s)] : s; }
     /// Whether cut `c` matched a ground-truth cut; false when cutMatched is not filled in.

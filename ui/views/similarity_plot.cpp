@@ -400,6 +400,12 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
             QColor c = SegmentPalette::colour(m_overlay.labelOf(s));
             c.setAlpha(s == m_overlay.selectedSegment ? 90 : 38);
             p.fillRect(QRectF(x0, top, x1 - x0, plot.height()), c);
+            // The behaviour's name along the band's foot, where it fits.
+            const QString name = m_overlay.nameOf(s);
+            if (!name.isEmpty() && p.fontMetrics().horizontalAdvance(name) + 8 <= x1 - x0) {
+                p.setPen(SegmentPalette::colour(m_overlay.labelOf(s)).darker(190));
+                p.drawText(QRectF(x0, top, x1 - x0, plot.height() - 2), Qt::AlignHCenter | Qt::AlignBottom, name);
+            }
         }
     }
     drawValueAxis(p, plot, lo, hi);

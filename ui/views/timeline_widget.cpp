@@ -129,7 +129,14 @@ void TimelineWidget::paintEvent(QPaintEvent*)
         QColor c = SegmentPalette::colour(m_overlay.labelOf(s));
         if (m_overlay.selectedSegment >= 0 && s != m_overlay.selectedSegment)
             c.setAlphaF(0.55);
-        p.fillRect(QRectF(x0, bar.top(), x1 - x0, bar.height()), c);
+        const QRectF strip(x0, bar.top(), x1 - x0, bar.height());
+        p.fillRect(strip, c);
+        // Its behaviour's name, where it fits: the label says what the colour means.
+        const QString name = m_overlay.nameOf(s);
+        if (!name.isEmpty() && p.fontMetrics().horizontalAdvance(name) + 6 <= strip.width()) {
+            p.setPen(SegmentPalette::contrastingText(m_overlay.labelOf(s)));
+            p.drawText(strip, Qt::AlignCenter, name);
+        }
     }
     if (m_overlay.selectedSegment >= 0 && m_overlay.selectedSegment < m_overlay.segmentCount()) {
         const int s = m_overlay.selectedSegment;
