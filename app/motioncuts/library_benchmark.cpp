@@ -41,9 +41,12 @@ LibraryBenchmark::LibraryBenchmark(MainWindow* window, const QString& folder)
     m_ticker.setInterval(TickMs);
     m_ticker.setTimerType(Qt::PreciseTimer);
     connect(&m_ticker, &QTimer::timeout, this, &LibraryBenchmark::tick);
-    // A fresh library file every run, so every clip is segmented.
-    if (!library->open(folder, m_scratch.filePath(QStringLiteral("benchmark.mclib"))))
-        QCoreApplication::exit(1);
+    // Once the window is on screen (its first paint and GL set-up are not what is measured),
+    // with a fresh library file, so every clip is segmented.
+    QTimer::singleShot(1000, this, [this, library, folder] {
+        if (!library->open(folder, m_scratch.filePath(QStringLiteral("benchmark.mclib"))))
+            QCoreApplication::exit(1);
+    });
 }
 
 void LibraryBenchmark::tick()

@@ -10,7 +10,7 @@ namespace motioncuts {
 
 class MainWindow;
 
-/// `motioncuts --benchmark-library DIR`: opens DIR as a library with no library file (every
+/// `motioncuts --benchmark-library DIR`: once the window is shown, opens DIR as a library with no library file (every
 /// clip is segmented in the background), and measures what the user feels meanwhile: the
 /// GUI thread's longest stall (gaps between 5 ms timer ticks, minus the tick), and the
 /// clips per second of the whole update. Prints both and quits.

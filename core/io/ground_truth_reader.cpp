@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/ground_truth_reader.h"
 
+#include "core/io/text_position.h"
 #include "core/io/csv_reader.h"
 #include "core/io/parse_error.h"
 #include "core/io/text_file.h"
@@ -301,16 +302,6 @@ GroundTruth parseCutsRows(CsvReader& csv, const std::string& trialName)
     }
     finishCutList(truth, csv.path(), csv.line());
     return truth;
-}
-
-// Line and column (1-based) of byte `offset` (0-based) of `text`.
-std::pair<int, int> lineAndColumn(std::string_view text, size_t offset)
-{
-    offset = std::min(offset, text.size());
-    const std::string_view before = text.substr(0, offset);
-    const int line = 1 + int(std::count(before.begin(), before.end(), '\n'));
-    const size_t lineStart = before.rfind('\n');
-    return {line, int(offset - (lineStart == std::string_view::npos ? 0 : lineStart + 1)) + 1};
 }
 
 int jsonFrame(const nlohmann::json& segment, const char* key, const std::string& path, size_t index)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "core/library/library_file.h"
 
+#include "core/io/text_position.h"
 #include "core/engine/result_export.h"
 #include "core/io/atomic_file_writer.h"
 #include "core/io/parse_error.h"
@@ -98,16 +99,6 @@ std::string pointerToken(const std::string& key)
     for (char c : key)
         token += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
     return token;
-}
-
-// Line and column (1-based) of byte `offset` (0-based) of `text`.
-std::pair<int, int> lineAndColumn(std::string_view text, size_t offset)
-{
-    offset = std::min(offset, text.size());
-    const std::string_view before = text.substr(0, offset);
-    const int line = 1 + int(std::count(before.begin(), before.end(), '\n'));
-    const size_t lineStart = before.rfind('\n');
-    return {line, int(offset - (lineStart == std::string_view::npos ? 0 : lineStart + 1)) + 1};
 }
 
 class LocatedJson {
