@@ -437,7 +437,8 @@ void MainWindow::updateOverlay()
     overlay.lastFrame = cuts->lastFrame();
     overlay.cuts = cuts->cuts();
     overlay.labels = cuts->state().labels;
-    overlay.names = cuts->state().names;
+    if (m_session->hasClip())
+        overlay.names = cuts->state().names; // no clip: no behaviour to name
     overlay.groundTruthCuts = m_session->groundTruthCuts();
     if (const auto& evaluation = m_session->evaluation())
         overlay.cutMatched = evaluation->reportedMatched;

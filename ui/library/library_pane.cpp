@@ -57,6 +57,14 @@ LibraryPane::LibraryPane(LibraryDocument* library, QWidget* parent)
     m_clips->sortByColumn(LibraryModel::NameColumn, Qt::AscendingOrder);
     m_clips->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_clips->setAccessibleName(tr("Library clips"));
+    // The path takes the room; the numbers keep a fixed width (sizing columns to their
+    // contents would ask every row of a large library on each change).
+    m_clips->horizontalHeader()->setStretchLastSection(false);
+    m_clips->horizontalHeader()->setSectionResizeMode(LibraryModel::NameColumn, QHeaderView::Stretch);
+    for (int column : {LibraryModel::FramesColumn, LibraryModel::DurationColumn, LibraryModel::RateColumn})
+        m_clips->setColumnWidth(column, 64);
+    m_clips->setColumnWidth(LibraryModel::SkeletonColumn, 70);
+    m_clips->setColumnWidth(LibraryModel::StatusColumn, 110);
     m_progress = new QProgressBar;
     m_progress->setTextVisible(true);
     m_progress->hide();
@@ -68,6 +76,8 @@ LibraryPane::LibraryPane(LibraryDocument* library, QWidget* parent)
     m_behaviours = makeTable(m_behaviourModel);
     m_behaviours->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     m_behaviours->setAccessibleName(tr("Behaviours"));
+    m_behaviours->horizontalHeader()->setStretchLastSection(false);
+    m_behaviours->horizontalHeader()->setSectionResizeMode(BehaviourModel::NameColumn, QHeaderView::Stretch);
     m_play = new QPushButton(tr("Play Next Segment"));
     m_play->setToolTip(tr("Open the next segment of the selected behaviour and loop it"));
     m_play->setEnabled(false);

@@ -400,12 +400,6 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
             QColor c = SegmentPalette::colour(m_overlay.labelOf(s));
             c.setAlpha(s == m_overlay.selectedSegment ? 90 : 38);
             p.fillRect(QRectF(x0, top, x1 - x0, plot.height()), c);
-            // The behaviour's name along the band's foot, where it fits.
-            const QString name = m_overlay.nameOf(s);
-            if (!name.isEmpty() && p.fontMetrics().horizontalAdvance(name) + 8 <= x1 - x0) {
-                p.setPen(SegmentPalette::colour(m_overlay.labelOf(s)).darker(190));
-                p.drawText(QRectF(x0, top, x1 - x0, plot.height() - 2), Qt::AlignHCenter | Qt::AlignBottom, name);
-            }
         }
     }
     drawValueAxis(p, plot, lo, hi);
@@ -477,6 +471,18 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
         p.setPen(QPen(QColor(0x20, 0x20, 0x20), 1.4));
         p.setBrush(Qt::NoBrush);
         p.drawPolyline(line);
+    }
+    // Each segment's behaviour name at the foot of its band, on the filled curve, where it fits.
+    if (m_hasOverlay && !m_frames.empty()) {
+        for (int s = 0; s < m_overlay.segmentCount(); ++s) {
+            double x0, x1;
+            segmentX(s, x0, x1);
+            const QString name = m_overlay.nameOf(s);
+            if (name.isEmpty() || p.fontMetrics().horizontalAdvance(name) + 8 > x1 - x0)
+                continue;
+            p.setPen(SegmentPalette::contrastingText(m_overlay.labelOf(s)));
+            p.drawText(QRectF(x0, top, x1 - x0, plot.height() - 3), Qt::AlignHCenter | Qt::AlignBottom, name);
+        }
     }
     if (m_hasOverlay && m_overlay.selectedSegment >= 0 && m_overlay.selectedSegment < m_overlay.segmentCount()) {
         double x0, x1;
