@@ -39,6 +39,7 @@ add_library(motioncuts_ui STATIC
     views/timeline_widget.h views/timeline_widget.cpp
     views/segment_list_model.h views/segment_list_model.cpp
     views/segment_list_view.h views/segment_list_view.cpp
+    views/label_delegate.h views/label_delegate.cpp
     views/segment_count_label.h views/segment_count_label.cpp
     views/pane_scroll_area.h views/pane_scroll_area.cpp
     views/cut_handle_drag.h views/cut_handle_drag.cpp

@@ -52,6 +52,8 @@ EditorActions::EditorActions(QMainWindow* window, QUndoGroup* undoStack)
     nudgeForward = make(tr("Nudge Cut &Later"), QKeySequence(tr(".")), tr("Move the cut that starts the current segment one frame later"));
     nudgeBackSecond = make(tr("Nudge Cut Earlier by a Second"), QKeySequence(Qt::SHIFT | Qt::Key_Comma), tr("Move the cut that starts the current segment one second earlier"));
     nudgeForwardSecond = make(tr("Nudge Cut Later by a Second"), QKeySequence(Qt::SHIFT | Qt::Key_Period), tr("Move the cut that starts the current segment one second later"));
+    snapToDips = make(tr("S&nap Cuts to Dips"), QKeySequence(tr("S")), tr("A dragged cut lands on the deepest dip of the similarity curve within half a second"));
+    snapToDips->setCheckable(true);
     rerun = make(tr("Re-run &Segmentation"), QKeySequence(tr("F5")), tr("Segment again with the current parameters"));
 
     play = make(tr("&Play"), QKeySequence(tr("Space")), tr("Play or pause"));
@@ -103,7 +105,7 @@ void EditorActions::buildMenus(QMainWindow* window)
     edit->addSeparator();
     edit->addActions({addCut, deleteCut, merge, rename});
     edit->addSeparator();
-    edit->addActions({nudgeBack, nudgeForward, nudgeBackSecond, nudgeForwardSecond});
+    edit->addActions({nudgeBack, nudgeForward, nudgeBackSecond, nudgeForwardSecond, snapToDips});
     edit->addSeparator();
     edit->addAction(rerun);
 

@@ -41,6 +41,7 @@ public:
     QAction* nudgeForward = nullptr;
     QAction* nudgeBackSecond = nullptr;
     QAction* nudgeForwardSecond = nullptr;
+    QAction* snapToDips = nullptr;
     QAction* rerun = nullptr;
     QAction* play = nullptr;
     QAction* stepBack = nullptr;

@@ -263,6 +263,16 @@ void MainWindow::connectSession()
         }
     });
     connect(s, &EditorSession::evaluationChanged, this, &MainWindow::updateOverlay);
+    connect(s, &EditorSession::evaluationChanged, this, [this] {
+        // Evaluation follows every cut and ground-truth change: the names worth offering.
+        QStringList choices = m_session->cuts()->state().names;
+        if (const auto& truth = m_session->groundTruth())
+            for (const GroundTruthSegment& segment : truth->segments)
+                choices << QString::fromStdString(segment.label);
+        choices.removeAll(QString());
+        choices.removeDuplicates();
+        m_segmentList->setLabelChoices(choices);
+    });
     connect(s, &EditorSession::runChanged, this, &MainWindow::showRun);
     connect(s, &EditorSession::segmentationStarted, this, [this] {
         m_progress->setValue(0);
@@ -307,6 +317,7 @@ void MainWindow::connectActions()
     connect(a.nudgeBackSecond, &QAction::triggered, this, [this, oneSecond] { nudgeCurrentCut(-oneSecond()); });
     connect(a.nudgeForwardSecond, &QAction::triggered, this, [this, oneSecond] { nudgeCurrentCut(oneSecond()); });
     connect(a.rerun, &QAction::triggered, m_session, &EditorSession::rerun);
+    connect(a.snapToDips, &QAction::toggled, m_drags, &CutDragController::setSnapToDips);
     connect(a.play, &QAction::triggered, m_playback, &PlaybackController::togglePlay);
     connect(a.stepBack, &QAction::triggered, this, [this] { m_playback->step(-1); });
     connect(a.stepForward, &QAction::triggered, this, [this] { m_playback->step(1); });
@@ -366,6 +377,7 @@ void MainWindow::restoreSettings()
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), LayoutVersion);
     m_session->setToleranceSeconds(settings.value(QStringLiteral("groundTruth/tolerance"), 1.0).toDouble());
     m_actions->logScale->setChecked(settings.value(QStringLiteral("view/logScale"), false).toBool());
+    m_actions->snapToDips->setChecked(settings.value(QStringLiteral("edit/snapToDips"), false).toBool());
 }
 
 void MainWindow::saveSettings()
@@ -377,6 +389,7 @@ void MainWindow::saveSettings()
     settings.setValue(QStringLiteral("window/state"), saveState(LayoutVersion));
     settings.setValue(QStringLiteral("groundTruth/tolerance"), m_session->toleranceSeconds());
     settings.setValue(QStringLiteral("view/logScale"), m_actions->logScale->isChecked());
+    settings.setValue(QStringLiteral("edit/snapToDips"), m_actions->snapToDips->isChecked());
 }
 
 // ---------------------------------------------------------------------------------------

@@ -36,7 +36,9 @@
 #include <QSettings>
 #include <QUrl>
 #include <QDir>
+#include <QCompleter>
 #include <QDoubleSpinBox>
+#include <QLineEdit>
 #include <QFile>
 #include <QApplication>
 #include <QSignalSpy>
@@ -695,4 +697,24 @@ TEST(MainWindowLayoutTest, TheDockLayoutRoundTripsThroughSettings)
     }
     QCoreApplication::setOrganizationName(organisation);
     QSettings::setDefaultFormat(format);
+}
+
+TEST_F(MainWindowTest, RenamingOffersTheNamesInUseAndTheGroundTruthsLabels)
+{
+    openDemo();
+    ASSERT_TRUE(window->session()->openGroundTruth(QString::fromStdString((test::demoDataDir() / "demo_groundtruth.csv").string())));
+    QTableView* table = window->segmentList()->table();
+    const QModelIndex label = window->segmentModel()->index(1, SegmentListModel::LabelColumn);
+    const QPoint cell = table->visualRect(label).center();
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell);
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell);
+    auto* editor = qobject_cast<QLineEdit*>(QApplication::focusWidget());
+    ASSERT_TRUE(editor);
+    ASSERT_TRUE(editor->completer());
+    QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(editor, QStringLiteral("kic")); // the ground truth's "leg_kick"
+    QCompleter* completer = editor->completer();
+    ASSERT_GE(completer->completionCount(), 1);
+    EXPECT_EQ(completer->currentCompletion(), QStringLiteral("leg_kick"));
+    QTest::keyClick(editor, Qt::Key_Escape);
 }

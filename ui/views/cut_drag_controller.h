@@ -6,6 +6,7 @@
 namespace motioncuts {
 
 class EditorSession;
+struct SegmentationOutput;
 
 /// Turns the cut drags of any view (plot, timeline) into edits: every frame the dragged cut
 /// crosses is a session move of this drag's gesture, so the cuts, the modified flag and the
@@ -25,6 +26,14 @@ public:
         connect(view, &View::cutDragFinished, this, &CutDragController::finish);
     }
 
+    /// While on, a dragged cut lands on the deepest dip of the run's neighbour-similarity
+    /// curve within half a second of the mouse (where the motion changes most).
+    void setSnapToDips(bool snap) { m_snap = snap; }
+    bool snapsToDips() const { return m_snap; }
+    /// The first source frame after the deepest dip of `run`'s curve within `radiusFrames`
+    /// source frames of `frame`; `frame` itself when no curve point lies that close.
+    static int nearestDip(const SegmentationOutput& run, int frame, int radiusFrames);
+
     void begin(int cutIndex);
     /// Frames are source frame numbers; clamped between the cut's neighbours.
     void moveTo(int cutIndex, int frame);
@@ -33,6 +42,7 @@ public:
 
 private:
     EditorSession* m_session;
+    bool m_snap = false;
     int m_cut = -1;
     int m_gesture = 0;
 };

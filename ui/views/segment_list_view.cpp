@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "ui/views/segment_list_view.h"
 
+#include "ui/views/label_delegate.h"
 #include "ui/views/segment_list_model.h"
 
 #include <QHeaderView>
@@ -17,6 +18,7 @@ SegmentListView::SegmentListView(SegmentListModel* model, QWidget* parent)
     : QWidget(parent)
     , m_table(new QTableView)
     , m_toolBar(new QToolBar)
+    , m_labels(new LabelDelegate(this))
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -37,6 +39,7 @@ SegmentListView::SegmentListView(SegmentListModel* model, QWidget* parent)
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->horizontalHeader()->setSectionResizeMode(SegmentListModel::LabelColumn, QHeaderView::Stretch);
     m_table->setAccessibleName(tr("Segments"));
+    m_table->setItemDelegateForColumn(SegmentListModel::LabelColumn, m_labels);
 
     connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
         if (!m_updating)
@@ -78,6 +81,16 @@ std::vector<int> SegmentListView::selectedSegments() const
         rows.push_back(index.row());
     std::sort(rows.begin(), rows.end());
     return rows;
+}
+
+void SegmentListView::setLabelChoices(const QStringList& choices)
+{
+    m_labels->setChoices(choices);
+}
+
+QStringList SegmentListView::labelChoices() const
+{
+    return m_labels->choices();
 }
 
 } // namespace motioncuts

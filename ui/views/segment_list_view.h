@@ -12,6 +12,7 @@ class QToolBar;
 
 namespace motioncuts {
 
+class LabelDelegate;
 class SegmentListModel;
 
 /// The segment list pane: the table plus a small toolbar with the editing actions the main
@@ -30,6 +31,9 @@ public:
     /// Selected rows, ascending.
     std::vector<int> selectedSegments() const;
     QTableView* table() const { return m_table; }
+    /// Names offered while a label is edited (names in use, the ground truth's labels).
+    void setLabelChoices(const QStringList& choices);
+    QStringList labelChoices() const;
 
 signals:
     void currentSegmentChanged(int segment);
@@ -38,6 +42,7 @@ signals:
 private:
     QTableView* m_table;
     QToolBar* m_toolBar;
+    LabelDelegate* m_labels;
     bool m_updating = false;
 };
 

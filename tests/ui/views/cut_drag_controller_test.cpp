@@ -3,7 +3,13 @@
 // the cut follows the mouse, the drag is one undo entry, marks the clip modified and is
 // protected from an automatic run like every other hand edit.
 #include "tests/ui/editor_window_fixture.h"
+#include "ui/editor_actions.h"
 #include "ui/session/cut_document.h"
+#include "ui/views/cut_drag_controller.h"
+#include "ui/workers/segmentation_output.h"
+
+#include <QAction>
+#include <cmath>
 #include "ui/views/similarity_plot.h"
 #include "ui/views/timeline_widget.h"
 
@@ -34,6 +40,20 @@ protected:
                 EXPECT_LE(std::abs(cutFrame - plot->frameAtX(at.x())), 1) << "after " << dx << " px the cut stopped following";
                 EXPECT_EQ(plot->overlay().cuts[size_t(cut)], cutFrame);
             }
+        }
+        return at;
+    }
+
+    /// Like dragOnPlot, for drags whose cut does not follow the mouse exactly (snapping).
+    QPoint dragOnPlotWithoutFollowCheck(int cut, int pixels)
+    {
+        SimilarityPlot* plot = window->similarityPlot();
+        const QPoint start = plot->cutHandleCentre(cut).toPoint();
+        QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, start);
+        QPoint at = start;
+        for (int dx = 3; dx <= pixels; dx += 3) {
+            at = start + QPoint(dx, 0);
+            QTest::mouseMove(plot, at);
         }
         return at;
     }
@@ -106,4 +126,32 @@ TEST_F(CutDragTest, ACutDraggedOnTheTimelineIsOneUndoEntry)
     EXPECT_EQ(window->session()->undoStack()->count(), 1);
     QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier);
     EXPECT_EQ(window->session()->cuts()->cuts(), before);
+}
+
+TEST_F(CutDragTest, WithSnapOnADraggedCutLandsOnTheDeepestDipNearTheMouse)
+{
+    openDemo();
+    QTest::keyClick(window.get(), Qt::Key_S); // Edit > Snap Cuts to Dips
+    ASSERT_TRUE(window->editorActions()->snapToDips->isChecked());
+    const auto run = window->session()->lastOutput();
+    ASSERT_TRUE(run);
+    const QPoint end = dragOnPlotWithoutFollowCheck(0, 45);
+    QTest::mouseRelease(window->similarityPlot(), Qt::LeftButton, Qt::NoModifier, end);
+    const int mouseFrame = window->similarityPlot()->frameAtX(end.x());
+    const int cut = window->session()->cuts()->cuts()[0];
+    const int radius = int(std::lround(0.5 * window->session()->clip()->motion.fps));
+    EXPECT_EQ(cut, CutDragController::nearestDip(*run, mouseFrame, radius));
+    EXPECT_LE(std::abs(cut - mouseFrame), radius);
+    // It is the lowest point of the curve that close.
+    float lowest = 2.0f, atCut = 2.0f;
+    for (size_t k = 0; k + 1 < run->workingFrameNumbers.size() && k < run->neighbourSimilarity.size(); ++k) {
+        const int candidate = run->workingFrameNumbers[k + 1];
+        if (std::abs(candidate - mouseFrame) > radius)
+            continue;
+        lowest = std::min(lowest, run->neighbourSimilarity[k]);
+        if (candidate == cut)
+            atCut = run->neighbourSimilarity[k];
+    }
+    EXPECT_EQ(atCut, lowest);
+    EXPECT_EQ(window->session()->undoStack()->count(), 1); // still one step
 }
