@@ -25,8 +25,9 @@ namespace {
 class CutDragTest : public EditorWindowFixture {
 protected:
     /// Presses on cut `cut`'s handle on the plot and moves right by `pixels` in 3 px steps,
-    /// checking after each step that the document's cut is under the mouse. Returns the last x.
-    QPoint dragOnPlot(int cut, int pixels)
+    /// checking after each step (unless `snapping`) that the document's cut is under the
+    /// mouse. Returns the last x.
+    QPoint dragOnPlot(int cut, int pixels, bool snapping = false)
     {
         SimilarityPlot* plot = window->similarityPlot();
         const QPoint start = plot->cutHandleCentre(cut).toPoint();
@@ -35,25 +36,11 @@ protected:
         for (int dx = 3; dx <= pixels; dx += 3) {
             at = start + QPoint(dx, 0);
             QTest::mouseMove(plot, at);
-            if (dx > 12) { // past the drag threshold
+            if (dx > 12 && !snapping) { // past the drag threshold
                 const int cutFrame = window->session()->cuts()->cuts()[size_t(cut)];
                 EXPECT_LE(std::abs(cutFrame - plot->frameAtX(at.x())), 1) << "after " << dx << " px the cut stopped following";
                 EXPECT_EQ(plot->overlay().cuts[size_t(cut)], cutFrame);
             }
-        }
-        return at;
-    }
-
-    /// Like dragOnPlot, for drags whose cut does not follow the mouse exactly (snapping).
-    QPoint dragOnPlotWithoutFollowCheck(int cut, int pixels)
-    {
-        SimilarityPlot* plot = window->similarityPlot();
-        const QPoint start = plot->cutHandleCentre(cut).toPoint();
-        QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, start);
-        QPoint at = start;
-        for (int dx = 3; dx <= pixels; dx += 3) {
-            at = start + QPoint(dx, 0);
-            QTest::mouseMove(plot, at);
         }
         return at;
     }
@@ -135,7 +122,7 @@ TEST_F(CutDragTest, WithSnapOnADraggedCutLandsOnTheDeepestDipNearTheMouse)
     ASSERT_TRUE(window->editorActions()->snapToDips->isChecked());
     const auto run = window->session()->lastOutput();
     ASSERT_TRUE(run);
-    const QPoint end = dragOnPlotWithoutFollowCheck(0, 45);
+    const QPoint end = dragOnPlot(0, 45, /*snapping=*/true);
     QTest::mouseRelease(window->similarityPlot(), Qt::LeftButton, Qt::NoModifier, end);
     const int mouseFrame = window->similarityPlot()->frameAtX(end.x());
     const int cut = window->session()->cuts()->cuts()[0];
