@@ -182,6 +182,9 @@ void EditorSession::onClipLoaded(quint64 jobId, const QString& path, std::shared
         emit statusMessage(tr("%1 was not opened; your edits are kept.").arg(fileName(path)));
         return;
     }
+    // Set before the clip is installed: a restored session is unsaved from the first moment,
+    // so its recovery copy is never taken for saved work and removed meanwhile.
+    m_unsavedRestore = pending->project && pending->restored;
     installClip(std::move(clip), path);
     if (pending->project)
         applyProject(*pending);
@@ -209,7 +212,6 @@ void EditorSession::installClip(std::shared_ptr<const Clip> clip, const QString&
     m_clip = std::move(clip);
     m_clipPath = QFileInfo(path).absoluteFilePath();
     m_projectPath.clear();
-    m_unsavedRestore = false;
     m_firstResultForClip = true;
     m_keepDocumentOnNextResult = false;
     const Motion& motion = m_clip->motion;

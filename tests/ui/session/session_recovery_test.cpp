@@ -9,6 +9,7 @@
 #include "ui/session/session_recovery.h"
 
 #include <QCloseEvent>
+#include <QDir>
 #include <QProcess>
 #include <QUndoStack>
 
@@ -59,6 +60,8 @@ TEST_F(SessionRecoveryTest, AKilledEditorsEditsAreRestoredExactly)
     ASSERT_EQ(dialogs.recoveryOffers.size(), 1);
     EXPECT_EQ(dialogs.recoveryOffers[0].title, QStringLiteral("demo.amc"));
     ASSERT_TRUE(waitForRun());
+    // The claimed copy is never removed while the restored session is on its way in.
+    EXPECT_EQ(QDir(recoveryFolder.path()).entryList({QStringLiteral("*.mcproj")}, QDir::Files).size(), 1);
     const CutState& restored = window->session()->cuts()->state();
     EXPECT_EQ(restored.cuts, numbers(fields[2]));
     EXPECT_EQ(restored.labels, numbers(fields[3]));
