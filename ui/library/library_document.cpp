@@ -170,35 +170,32 @@ void LibraryDocument::update()
         return;
     cancelUpdate();
     m_watcher.waitForFinished();
-    ClipLibrary scanned;
-    try {
-        scanned = ClipLibrary::scan(fsPath(m_folder));
-    } catch (const std::exception& error) {
-        emit failed(QString::fromStdString(error.what()));
-        return;
-    }
     m_cancel = std::make_shared<std::atomic<bool>>(false);
-    const int total = int(scanned.clips().size());
-    emit updateStarted(total);
     LibraryUpdateOptions options;
     options.params = m_params;
     options.behaviours.behaviours = m_behaviourCount;
     options.jobs = m_jobs > 0 ? m_jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     auto cancel = m_cancel;
     options.progress = [cancel](double) { return !cancel->load(); };
+    // The worker scans the folder (a large library is a long walk) and says how many clips
+    // it found; reports are numbered against that.
     auto done = std::make_shared<std::atomic<int>>(0);
+    auto total = std::make_shared<std::atomic<int>>(0);
     options.report = [this, cancel, done, total](const std::string& clip, const std::string& outcome, const std::string& detail) {
         const int count = ++*done;
         // Queued to the GUI thread; dropped if this update was cancelled meanwhile.
-        QMetaObject::invokeMethod(this, [this, cancel, clip, outcome, detail, count, total] {
+        QMetaObject::invokeMethod(this, [this, cancel, clip, outcome, detail, count, clips = total->load()] {
             if (!cancel->load())
-                emit clipReported(QString::fromStdString(clip), QString::fromStdString(outcome), QString::fromStdString(detail), count, total);
+                emit clipReported(QString::fromStdString(clip), QString::fromStdString(outcome), QString::fromStdString(detail), count, clips);
         }, Qt::QueuedConnection);
     };
     const LibraryState previous = m_state;
-    m_watcher.setFuture(QtConcurrent::run([scanned = std::move(scanned), previous, options] {
+    m_watcher.setFuture(QtConcurrent::run([this, folder = fsPath(m_folder), previous, options, total] {
         auto update = std::make_shared<Update>();
         try {
+            const ClipLibrary scanned = ClipLibrary::scan(folder);
+            *total = int(scanned.clips().size());
+            QMetaObject::invokeMethod(this, [this, clips = total->load()] { emit updateStarted(clips); }, Qt::QueuedConnection);
             update->state = LibraryUpdater::update(scanned, previous, options, &update->summary);
         } catch (const OperationCancelled&) {
             update->state = previous; // nothing of a cancelled update is kept

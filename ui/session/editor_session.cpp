@@ -436,8 +436,6 @@ bool EditorSession::renameSegment(int segment, const QString& name)
     if (segment < 0 || segment >= m_document->segmentCount())
         return false;
     const CutState& state = m_document->state();
-    if (state.names.value(segment) == name && state.segmentsLabelled(state.labelOf(segment)) <= 1)
-        return false;
     const int renamed = state.segmentsLabelled(state.labelOf(segment));
     const QString text = renamed > 1 ? tr("Rename %1 segments of one behaviour to \"%2\"").arg(renamed).arg(name)
                                      : tr("Rename segment %1 to \"%2\"").arg(segment + 1).arg(name);
