@@ -43,14 +43,30 @@ TEST(ParallelFor, NothingToDoAndNonPositiveJobs)
 TEST(ParallelFor, RethrowsTheFirstFailureAfterJoining)
 {
     std::atomic<int> started{0};
-    EXPECT_THROW(parallelFor(1000, 2,
+    EXPECT_THROW(parallelFor(1000, 1,
                              [&](std::size_t i) {
                                  ++started;
                                  if (i == 3)
                                      throw std::runtime_error("clip 3 is broken");
                              }),
                  std::runtime_error);
-    EXPECT_LT(started.load(), 1000); // the remaining indices did not start
+    EXPECT_EQ(started.load(), 4); // on one thread nothing after the failure starts
+}
+
+TEST(ParallelFor, AFailureOnOneThreadStopsTheOthers)
+{
+    // Each index takes a millisecond, so the other thread would need a second to finish the
+    // range; unwinding and catching the failure takes far less than that.
+    std::atomic<int> started{0};
+    EXPECT_THROW(parallelFor(1000, 2,
+                             [&](std::size_t i) {
+                                 ++started;
+                                 if (i == 3)
+                                     throw std::runtime_error("clip 3 is broken");
+                                 std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                             }),
+                 std::runtime_error);
+    EXPECT_LT(started.load(), 1000);
 }
 
 } // namespace
