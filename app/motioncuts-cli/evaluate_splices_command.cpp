@@ -5,8 +5,11 @@
 
 #include "core/engine/parameter_suggestion.h"
 #include "core/engine/segmentation_engine.h"
+#include "core/library/library_behaviours.h"
 #include "core/eval/behaviour_splicer.h"
 #include "core/eval/cut_evaluation.h"
+#include "core/eval/frame_accuracy.h"
+#include "core/eval/label_contingency.h"
 #include "core/eval/sample_summary.h"
 #include "core/eval/splice_catalogue.h"
 #include "core/segment/behaviour_labels.h"
@@ -316,6 +319,79 @@ std::vector<Row> tableRows(const EvaluateSplicesOptions& options)
     return rows;
 }
 
+/// The ARI over a whole library of splices: every frame's library-wide label against the
+/// name of its behaviour (behaviours of one name are one class in every splice).
+double libraryAri(const std::vector<std::vector<int>>& labels, const std::vector<const GroundTruth*>& truths)
+{
+    std::map<std::string, int> classes;
+    int labelCount = 0;
+    for (size_t c = 0; c < truths.size(); ++c) {
+        for (const GroundTruthSegment& s : truths[c]->segments)
+            classes.emplace(s.label, int(classes.size()));
+        for (int l : labels[c])
+            labelCount = std::max(labelCount, l + 1);
+    }
+    Eigen::MatrixXd total = Eigen::MatrixXd::Zero(labelCount, int(classes.size()));
+    for (size_t c = 0; c < truths.size(); ++c) {
+        std::vector<int> cuts;
+        for (const GroundTruthCut& cut : truths[c]->cuts)
+            cuts.push_back(cut.frame);
+        const Eigen::MatrixXd overlap = labelContingency(cuts, labels[c], *truths[c]);
+        // labelContingency numbers this splice's classes in order of first appearance.
+        std::map<std::string, int> local;
+        for (const GroundTruthSegment& s : truths[c]->segments)
+            local.emplace(s.label, int(local.size()));
+        for (const auto& [name, column] : local)
+            total.block(0, classes.at(name), overlap.rows(), 1) += overlap.col(column);
+    }
+    return adjustedRandIndex(total);
+}
+
+/// Behaviour labels across libraries: the data set's splices taken `size` at a time, each
+/// library grouped at once (LibraryBehaviours::groupClips, as `motioncuts-cli library` does)
+/// on the true cuts, at each merge threshold and with the true number of behaviours.
+void printLibraryScores(const std::vector<std::shared_ptr<const Clip>>& clips, const std::vector<GroundTruth>& truths,
+                        const EvaluateSplicesOptions& options, std::ostream& out)
+{
+    const size_t size = size_t(options.librarySize);
+    std::vector<double> thresholds = options.libraryThresholds;
+    std::vector<std::vector<double>> ari(thresholds.size() + 1);
+    for (size_t first = 0; first + size <= clips.size(); first += size) {
+        std::vector<std::shared_ptr<const Clip>> library(clips.begin() + long(first), clips.begin() + long(first + size));
+        std::vector<std::vector<int>> cuts;
+        std::vector<const GroundTruth*> truthOf;
+        std::map<std::string, int> names;
+        for (size_t c = first; c < first + size; ++c) {
+            truthOf.push_back(&truths[c]);
+            cuts.emplace_back();
+            for (const GroundTruthCut& cut : truths[c].cuts)
+                cuts.back().push_back(cut.frame);
+            for (const GroundTruthSegment& s : truths[c].segments)
+                names.emplace(s.label, 0);
+        }
+        for (size_t t = 0; t <= thresholds.size(); ++t) {
+            BehaviourLabelParams labels;
+            if (t < thresholds.size())
+                labels.mergeThreshold = thresholds[t];
+            else
+                labels.behaviours = int(names.size());
+            ari[t].push_back(libraryAri(LibraryBehaviours::groupClips(library, cuts, SegmentationParams{}, labels), truthOf));
+        }
+    }
+    if (ari[0].empty())
+        return;
+    out << "   behaviour labels across libraries of " << size << " splices (" << ari[0].size()
+        << " libraries, true cuts), mean ARI over libraries:\n";
+    for (size_t t = 0; t <= thresholds.size(); ++t) {
+        const SampleSummary summary = SampleSummary::of(ari[t]);
+        char line[160];
+        std::snprintf(line, sizeof line, "     %-40s %.3f +- %.3f\n",
+                      t < thresholds.size() ? ("merged below " + fixed(thresholds[t])).c_str() : "true number of behaviours",
+                      summary.mean, summary.halfWidth95);
+        out << line;
+    }
+}
+
 } // namespace
 
 EvaluateSplicesOptions::EvaluateSplicesOptions()
@@ -356,12 +432,16 @@ int runEvaluateSplices(const EvaluateSplicesOptions& options, std::ostream& out)
         std::mt19937 rng(seq);
         Table table(options.tolerances.size());
         double seconds = 0.0;
+        std::vector<std::shared_ptr<const Clip>> clips;
+        std::vector<GroundTruth> truths;
         for (int n = 0; n < options.count; ++n) {
             const BehaviourSplice splice = splicer.next(rng);
             const GroundTruth& truth = splice.truth;
             const int trueK = int(truth.segments.size());
             seconds += splice.clip.motion.durationSeconds();
             auto clip = std::make_shared<const Clip>(splice.clip);
+            clips.push_back(clip);
+            truths.push_back(truth);
             SegmentationEngine engine(clip);
             if (options.verbose)
                 out << "   " << truth.trial << " (" << clip->motion.frameCount() << " frames, K " << trueK << ", "
@@ -400,6 +480,8 @@ int runEvaluateSplices(const EvaluateSplicesOptions& options, std::ostream& out)
         std::snprintf(title, sizeof title, "%s: %d splices of %d-%d behaviours (%.0f s of motion, seed %d), mean over splices",
                       catalogue.name.c_str(), options.count, minBehaviours, maxBehaviours, seconds, options.seed);
         table.print(out, title, options.tolerances);
+        if (options.librarySize > 0)
+            printLibraryScores(clips, truths, options, out);
         all.merge(table);
     }
     if (options.catalogues.size() > 1)
@@ -426,6 +508,12 @@ CommandAction addEvaluateSplicesCommand(CLI::App& app)
     command->add_option("--recurrence", options->recurrence, "Chance that a run repeats an earlier behaviour")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));
+    command->add_option("--library", options->librarySize,
+                        "Also group the splices N at a time as one library each (true cuts) and score the labels")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--library-thresholds", options->libraryThresholds, "Comma list of the library rows' merge thresholds")
+        ->delimiter(',')
+        ->capture_default_str();
     command->add_option("--merge-threshold", options->mergeThresholds,
                         "Comma list of behaviour-label merge thresholds: a row of the default's labels for each")
         ->delimiter(',')

@@ -23,6 +23,8 @@ struct EvaluateSplicesOptions {
     int count = 20;                    ///< splices per data set
     std::string behavioursPerSplice = "3-6"; ///< M, or A-B for a random count in [A, B]
     double recurrence = 0.3;           ///< chance a run repeats an earlier behaviour (labels must group them)
+    int librarySize = 0;               ///< > 0: also score library-wide labels over this many splices at a time
+    std::vector<double> libraryThresholds = {0.05, 0.1, 0.15, 0.2, 0.3, 0.5}; ///< the library rows' merge thresholds
     std::vector<double> mergeThresholds; ///< extra rows: the default's labels at these merge thresholds
     double minRunSeconds;              ///< takes of one behaviour glued to at least this (BehaviourSpliceOptions' default)
     double maxTakeSeconds;             ///< a longer take gives a random excerpt this long

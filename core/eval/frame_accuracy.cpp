@@ -25,8 +25,12 @@ double frameAccuracy(const std::vector<int>& reportedCuts, const std::vector<int
 double adjustedRandIndex(const std::vector<int>& reportedCuts, const std::vector<int>& reportedLabels,
                          const GroundTruth& truth)
 {
+    return adjustedRandIndex(labelContingency(reportedCuts, reportedLabels, truth));
+}
+
+double adjustedRandIndex(const Eigen::MatrixXd& n)
+{
     // Hubert & Arabie (1985) over frame pairs, from the contingency table.
-    const Eigen::MatrixXd n = labelContingency(reportedCuts, reportedLabels, truth);
     const double total = n.sum();
     if (total <= 0.0)
         return std::numeric_limits<double>::quiet_NaN();

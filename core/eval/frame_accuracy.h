@@ -3,6 +3,8 @@
 
 #include "core/io/ground_truth.h"
 
+#include <Eigen/Core>
+
 #include <vector>
 
 namespace motioncuts {
@@ -24,5 +26,10 @@ double frameAccuracy(const std::vector<int>& reportedCuts, const std::vector<int
 /// frames. Throws as frameAccuracy() does.
 double adjustedRandIndex(const std::vector<int>& reportedCuts, const std::vector<int>& reportedLabels,
                          const GroundTruth& truth);
+
+/// The adjusted Rand index of a contingency table (entry (l, c): frames with reported label l
+/// and true class c), e.g. summed over several clips whose labels and classes are numbered
+/// alike. NaN without frames.
+double adjustedRandIndex(const Eigen::MatrixXd& contingency);
 
 } // namespace motioncuts

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -311,6 +312,27 @@ TEST_F(CliTest, EvaluateSplicesPrintsTheSideBySideTablePerDataSet)
     EXPECT_EQ(run("evaluate-splices --count 2 --seed 3 --root " + quoted(test::sharedDataDir()) + " "
                   + quoted(splices / "bandai.csv") + " " + quoted(splices / "cmu.csv")).out,
               r.out);
+}
+
+TEST_F(CliTest, EvaluateSplicesScoresLibraryWideLabels)
+{
+    // --library N groups N splices at once, as `library` does a folder, and scores the
+    // labels over all of them: a walk in one splice and a walk in another must share one.
+    MOTIONCUTS_REQUIRE_SHARED(test::sharedFile("bandai/dataset-2"));
+    const std::filesystem::path splices = test::testDataDir().parent_path() / "benchmarks/splices";
+    const CliRun r = run("evaluate-splices --count 4 --seed 3 --no-baselines --no-auto --library 2 --library-thresholds 0.1,0.2 --root "
+                         + quoted(test::sharedDataDir()) + " " + quoted(splices / "cmu.csv"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_CONTAINS(r.out, "behaviour labels across libraries of 2 splices (2 libraries, true cuts)");
+    for (const char* row : {"merged below 0.1 ", "merged below 0.2 ", "true number of behaviours "}) {
+        const auto at = r.out.find(row);
+        ASSERT_NE(at, std::string::npos) << row << " missing in\n" << r.out;
+        const double ari = std::stod(r.out.substr(r.out.find_first_not_of(' ', at + std::strlen(row))));
+        EXPECT_GE(ari, -1.0) << row;
+        EXPECT_LE(ari, 1.0) << row;
+        EXPECT_GT(ari, 0.3) << row << ": true cuts of clips CMU 02 tells apart well"; // measured 0.9 at seed 7
+    }
+    EXPECT_EQ(run("evaluate-splices --library 0 " + quoted(splices / "cmu.csv")).exitCode, 2);
 }
 
 TEST_F(CliTest, EvaluateTakesTheCutListsSegmentWritesAsGroundTruth)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/eval/frame_accuracy.h"
+#include "core/eval/label_contingency.h"
 
 #include <gtest/gtest.h>
 
@@ -95,6 +96,30 @@ TEST(AdjustedRandIndex, MatchesAHandComputedTable)
     const double ari = (index - expected) / (0.5 * (rows + cols) - expected);
     EXPECT_NEAR(adjustedRandIndex({101, 201}, {0, 1, 2}, t), ari, 1e-12);
     EXPECT_THROW(adjustedRandIndex({101}, {0}, t), std::invalid_argument);
+    // The same table given directly.
+    Eigen::MatrixXd table(3, 2);
+    table << 100, 0, 50, 50, 0, 100;
+    EXPECT_NEAR(adjustedRandIndex(table), ari, 1e-12);
+    EXPECT_TRUE(std::isnan(adjustedRandIndex(Eigen::MatrixXd::Zero(2, 2))));
+}
+
+TEST(AdjustedRandIndex, SummedTablesScoreSeveralClipsAsOne)
+{
+    // Two clips labelled by one library: walk-jump-walk, then jump-walk. Summing their tables
+    // (labels and classes numbered alike) scores the library; one label per behaviour is 1.
+    const GroundTruth first = walkJumpWalk();
+    GroundTruth second;
+    second.frameCount = 200;
+    second.segments = {{1, 100, "jump"}, {101, 200, "walk"}};
+    second.cuts = {{101, 101, 101}};
+    // Classes of `second` in order of first appearance are jump, walk: swap to walk, jump.
+    Eigen::MatrixXd b = labelContingency({101}, {1, 0}, second);
+    b.col(0).swap(b.col(1));
+    EXPECT_DOUBLE_EQ(adjustedRandIndex(labelContingency({101, 201}, {0, 1, 0}, first) + b), 1.0);
+    // The second clip's walk labelled as the jump: below 1.
+    Eigen::MatrixXd wrong = labelContingency({101}, {1, 1}, second);
+    wrong.col(0).swap(wrong.col(1));
+    EXPECT_LT(adjustedRandIndex(labelContingency({101, 201}, {0, 1, 0}, first) + wrong), 0.9);
 }
 
 } // namespace
