@@ -125,7 +125,7 @@ int runSegment(const SegmentOptions& options, std::ostream& out, std::ostream& e
             preferHugePages(std::size_t(bytes) * 2);
     }
     const auto clip = std::make_shared<const Clip>(options.clip.load(options.clipPath));
-    preferHugePages(estimateSegmentationMemory(*clip, params).totalBytes());
+    preferHugePages(estimateSegmentationMemory(*clip, params, SimilarityUse::TurnedIntoGraph).totalBytes());
     SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
     TerminalProgress progress("segment", err, TerminalProgress::stderrIsTerminal());
     const SegmentationResult result = engine.run(params, [&progress](double fraction) { return progress.update(fraction); });

@@ -61,7 +61,7 @@ std::size_t MemoryEstimate::totalBytes() const
 }
 
 MemoryEstimate estimateMemory(int workingFrames, int featureColumns, FeatureSet set, int band, Method method, int k,
-                              int joints)
+                              int joints, SimilarityUse similarity)
 {
     if (workingFrames < 0 || featureColumns < 0 || band < 0 || k < 0 || joints < 0)
         throw std::invalid_argument("estimateMemory: negative frame count, column count, band, K or joints");
@@ -72,9 +72,10 @@ MemoryEstimate estimateMemory(int workingFrames, int featureColumns, FeatureSet 
     const Bytes n = Bytes(workingFrames), cols = Bytes(featureColumns), b = Bytes(e.band);
 
     // Extraction, an upper bound: the windowed set holds the joint-angle matrix, its mean and
-    // spread halves and the float centred copy of the dimension reduction (about five copies;
-    // nine are counted, from when the blocks were copied and concatenated).
-    const Bytes copies = set == FeatureSet::Windowed ? 9 : isReduced(set) ? 4 : 2;
+    // spread halves, their temporaries and the float centred copy of the dimension reduction:
+    // five copies. Measured on an hour at 120 fps (108,000 working frames, 353 columns): the
+    // whole `segment` process peaks at 1.7 GB with the 0.2 GB clip; this estimates 1.7 GB.
+    const Bytes copies = set == FeatureSet::Windowed ? 5 : isReduced(set) ? 4 : 2;
     // Poses (joint positions, root rotation and its heading inverse, the sines and cosines of
     // every channel, at most 3 per joint plus the root's 3) while the blocks are built.
     const Bytes poses = set == FeatureSet::Quaternions
@@ -86,12 +87,12 @@ MemoryEstimate estimateMemory(int workingFrames, int featureColumns, FeatureSet 
 
     const Bytes blockRows = std::clamp<Bytes>(b, 32, 256);
     e.similarityBytes = n * (b + 1) * kFloat + blockRows * (blockRows + b) * kDouble + 200000 * kFloat;
-    e.graphBytes = n * (b + 1) * kFloat;
+    e.graphBytes = similarity == SimilarityUse::Kept ? n * (b + 1) * kFloat : 0; // in place: w's bytes
     e.solverBytes = methodSolverBytes(method, n, Bytes(k), b, keptColumns);
     return e;
 }
 
-MemoryEstimate estimateSegmentationMemory(const Clip& clip, const SegmentationParams& params)
+MemoryEstimate estimateSegmentationMemory(const Clip& clip, const SegmentationParams& params, SimilarityUse similarity)
 {
     const Motion& motion = clip.motion;
     const Skeleton& skeleton = clip.skeleton;
@@ -135,12 +136,13 @@ MemoryEstimate estimateSegmentationMemory(const Clip& clip, const SegmentationPa
     const int band = sigma > 0.0 && std::isfinite(sigma) ? MotionSimilarityGraph::bandFor(sigma, kGraphTemporalTolerance, n) : 0;
     const int k = std::max(1, params.autoK ? suggestion.maxK : params.k);
 
-    MemoryEstimate e = estimateMemory(n, columns, params.featureSet, band, params.method, k, joints);
+    MemoryEstimate e = estimateMemory(n, columns, params.featureSet, band, params.method, k, joints, similarity);
     if (params.autoK) // the K search is one exact solve for every K up to maxK
         e.solverBytes = std::max(e.solverBytes, exactSolverBytes(Bytes(n), Bytes(suggestion.maxK), Bytes(e.band)));
     if (params.refineCuts && params.featureSet == FeatureSet::Windowed
         && (params.method == Method::Exact || params.method == Method::Spectral)) {
-        const MemoryEstimate fine = estimateMemory(n, 4 * others, FeatureSet::Quaternions, band, Method::Exact, k, joints);
+        const MemoryEstimate fine =
+            estimateMemory(n, 4 * others, FeatureSet::Quaternions, band, Method::Exact, k, joints, similarity);
         e.refinementBytes = fine.featureKeptBytes + fine.similarityBytes + fine.graphBytes;
     }
     return e;

@@ -308,10 +308,17 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
     // Memory budget: the frame similarity and W for this band (and the solver after them)
     // must fit before either is allocated.
     const int budgetK = std::max(1, params.autoK ? SuggestionOptions{}.maxK : params.k);
-    MemoryEstimate needed =
-        estimateMemory(n, featureMatrix->dimension(), std::get<0>(featuresKey), band, params.method, budgetK);
-    needed.featureBytes = 0; // extraction is over; only the kept matrix remains
-    requireWithinBudget(needed, params.memoryBudgetBytes);
+    auto estimate = [&](SimilarityUse use) {
+        MemoryEstimate e = estimateMemory(n, featureMatrix->dimension(), std::get<0>(featuresKey), band, params.method, budgetK, 0, use);
+        e.featureBytes = 0; // extraction is over; only the kept matrix remains
+        return e;
+    };
+    // An interactive engine keeps w for quick sigma changes where w and W fit together;
+    // otherwise (a long clip) this W is built in w's place and a sigma change recomputes w.
+    bool inPlace = m_caching == Caching::OneShot;
+    if (!inPlace && estimate(SimilarityUse::Kept).totalBytes() > params.memoryBudgetBytes)
+        inPlace = true;
+    requireWithinBudget(estimate(inPlace ? SimilarityUse::TurnedIntoGraph : SimilarityUse::Kept), params.memoryBudgetBytes);
     // w's bandwidth is the median distance over the band (FrameSimilarity), so a cached w is
     // valid only for the same band: one computed for a wider band would give other cuts than
     // a fresh run. (Short clips, where the band is the whole clip, share one w for every sigma.)
@@ -323,12 +330,21 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
     std::erase_if(m_cache->similarity, [&](const auto& entry) {
         return entry.first != segmentationKey && entry.first != refinementKey;
     });
+    // Keep recent graphs for quick back-and-forth on sigma, within ~256 MB in all: at 15,000
+    // working frames one W is ~80 MB, at 1,000 frames ~4 MB. Room is made before the new one
+    // is built, so a long clip never holds an old W next to the new w. The map is keyed, not
+    // ordered by age, so this drops an arbitrary one: good enough for a few entries.
+    constexpr std::size_t kGraphCacheBytes = std::size_t(256) << 20;
+    const std::size_t graphBytes = std::size_t(n) * std::size_t(band + 1) * sizeof(float);
+    const std::size_t keep = std::clamp<std::size_t>(kGraphCacheBytes / std::max<std::size_t>(1, graphBytes), 1, 4);
+    while (!m_cache->graphs.empty() && m_cache->graphs.size() >= keep)
+        m_cache->graphs.erase(m_cache->graphs.begin());
     auto& similarity = m_cache->similarity[featuresKey];
     if (similarity && similarity->maxOffset() != band)
         similarity.reset(); // before the new one is allocated
     if (!similarity) {
         FrameSimilarity computed = FrameSimilarity::compute(featureMatrix->values, band, {}, subRange(progress, 0.4, 0.9));
-        if (m_caching == Caching::OneShot) // turned into W in place: never two N x band matrices alive
+        if (inPlace) // never two N x band matrices alive
             graph = std::make_shared<const BandedMatrix>(
                 MotionSimilarityGraph::build(std::move(computed), params.sigmaFrames, kTemporalTolerance));
         else
@@ -339,13 +355,6 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
             MotionSimilarityGraph::build(*similarity, params.sigmaFrames, kTemporalTolerance));
     if (!similarity)
         m_cache->similarity.erase(featuresKey);
-    // Keep recent graphs for quick back-and-forth on sigma, within ~256 MB in all: at 15,000
-    // working frames one W is ~80 MB, at 1,000 frames ~4 MB. The map is keyed, not ordered
-    // by age, so this drops an arbitrary one: good enough for a cache of a few entries.
-    constexpr std::size_t kGraphCacheBytes = std::size_t(256) << 20;
-    const std::size_t keep = std::clamp<std::size_t>(kGraphCacheBytes / std::max<std::size_t>(1, graph->memoryBytes()), 1, 4);
-    while (!m_cache->graphs.empty() && m_cache->graphs.size() >= keep)
-        m_cache->graphs.erase(m_cache->graphs.begin());
     m_cache->graphs.emplace(key, graph);
     return graph;
 }
@@ -384,8 +393,10 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
     std::lock_guard lock(m_mutex);
     if (m_clip->motion.frameCount() == 0)
         throw std::invalid_argument("the clip has no frames: nothing to segment");
-    // Refuse before allocating anything proportional to the clip (never swap the machine).
-    requireWithinBudget(estimateSegmentationMemory(*m_clip, requested), requested.memoryBudgetBytes);
+    // Refuse before allocating anything proportional to the clip (never swap the machine);
+    // graphFor builds W in w's place where keeping both would not fit.
+    requireWithinBudget(estimateSegmentationMemory(*m_clip, requested, SimilarityUse::TurnedIntoGraph),
+                        requested.memoryBudgetBytes);
     SegmentationResult result;
     result.params = requested;
     try {

@@ -606,6 +606,37 @@ TEST(SegmentationEngine, MemoryBudgetIsAParameter)
     expectWellFormed(engine.run(params), engine.clip(), "full band within the default budget");
 }
 
+TEST(SegmentationEngine, AClipTooLongToKeepWBesideWBuildsWInPlaceAndGivesTheSameCuts)
+{
+    // Between the two estimates: an interactive engine cannot keep the frame similarity w next
+    // to W, so it builds W in w's place (as a one-shot engine always does) instead of refusing.
+    const auto clip = demoClip();
+    SegmentationParams params;
+    params.sigmaFrames = 1e9; // the full band: every matrix is N x N
+    const std::size_t kept = estimateSegmentationMemory(*clip, params, SimilarityUse::Kept).totalBytes();
+    const std::size_t inPlace = estimateSegmentationMemory(*clip, params, SimilarityUse::TurnedIntoGraph).totalBytes();
+    ASSERT_LT(inPlace, kept);
+    params.memoryBudgetBytes = (inPlace + kept) / 2;
+
+    SegmentationEngine interactive(clip);
+    const SegmentationResult r = interactive.run(params);
+    expectWellFormed(r, *clip, "W built in place");
+    SegmentationParams unlimited = params;
+    unlimited.memoryBudgetBytes = SegmentationParams{}.memoryBudgetBytes;
+    const SegmentationResult reference = SegmentationEngine(clip).run(unlimited);
+    EXPECT_EQ(r.cuts, reference.cuts);
+    EXPECT_EQ(r.labels, reference.labels);
+    EXPECT_DOUBLE_EQ(r.ncutValue, reference.ncutValue);
+    // A sigma change recomputes w (none was kept) and still answers like a fresh engine.
+    SegmentationParams other = params;
+    other.sigmaFrames = 2e9;
+    unlimited.sigmaFrames = other.sigmaFrames;
+    EXPECT_EQ(interactive.run(other).cuts, SegmentationEngine(clip).run(unlimited).cuts);
+    // Below the in-place estimate the run is refused, as before.
+    params.memoryBudgetBytes = inPlace / 2;
+    EXPECT_NE(refusal(interactive, params).find("needs about"), std::string::npos);
+}
+
 TEST(MemoryEstimate, GrowsWithFramesAndBand)
 {
     const MemoryEstimate small = estimateMemory(1000, 20, FeatureSet::Windowed, 100, Method::Exact, 7, 31);
