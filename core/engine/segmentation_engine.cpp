@@ -249,6 +249,9 @@ struct SegmentationEngine::Cache {
     std::map<FeatureKey, std::shared_ptr<const FeatureMatrix>> features;
     std::map<FeatureKey, std::shared_ptr<const FrameSimilarity>> similarity;
     std::map<std::pair<FeatureKey, double>, std::shared_ptr<const BandedMatrix>> graphs;
+    /// w(i, i+1) of the last w computed per feature key, and its band: the views' curve,
+    /// kept when w itself is turned into W (N floats instead of recomputing the band).
+    std::map<FeatureKey, std::pair<int, std::vector<float>>> neighbourCurves;
 };
 
 SegmentationEngine::SegmentationEngine(std::shared_ptr<const Clip> clip, Caching caching)
@@ -327,16 +330,17 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
     // set, rate or window tried would otherwise pile up over an editing session.
     const FeatureKey segmentationKey = featureKey(Purpose::Segmentation, params);
     const FeatureKey refinementKey = featureKey(Purpose::Refinement, params);
-    std::erase_if(m_cache->similarity, [&](const auto& entry) {
-        return entry.first != segmentationKey && entry.first != refinementKey;
-    });
+    const auto otherParams = [&](const auto& entry) { return entry.first != segmentationKey && entry.first != refinementKey; };
+    std::erase_if(m_cache->similarity, otherParams);
+    std::erase_if(m_cache->neighbourCurves, otherParams);
     // Keep recent graphs for quick back-and-forth on sigma, within ~256 MB in all: at 15,000
     // working frames one W is ~80 MB, at 1,000 frames ~4 MB. Room is made before the new one
     // is built, so a long clip never holds an old W next to the new w. The map is keyed, not
     // ordered by age, so this drops an arbitrary one: good enough for a few entries.
     constexpr std::size_t kGraphCacheBytes = std::size_t(256) << 20;
     const std::size_t graphBytes = std::size_t(n) * std::size_t(band + 1) * sizeof(float);
-    const std::size_t keep = std::clamp<std::size_t>(kGraphCacheBytes / std::max<std::size_t>(1, graphBytes), 1, 4);
+    // At least two: a run's W and its refinement's, which the views and a K change reuse.
+    const std::size_t keep = std::clamp<std::size_t>(kGraphCacheBytes / std::max<std::size_t>(1, graphBytes), 2, 4);
     while (!m_cache->graphs.empty() && m_cache->graphs.size() >= keep)
         m_cache->graphs.erase(m_cache->graphs.begin());
     auto& similarity = m_cache->similarity[featuresKey];
@@ -344,6 +348,7 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
         similarity.reset(); // before the new one is allocated
     if (!similarity) {
         FrameSimilarity computed = FrameSimilarity::compute(featureMatrix->values, band, {}, subRange(progress, 0.4, 0.9));
+        m_cache->neighbourCurves[featuresKey] = {band, computed.neighbourSimilarity()};
         if (inPlace) // never two N x band matrices alive
             graph = std::make_shared<const BandedMatrix>(
                 MotionSimilarityGraph::build(std::move(computed), params.sigmaFrames, kTemporalTolerance));
@@ -367,11 +372,10 @@ std::vector<float> SegmentationEngine::neighbourSimilarity(const SegmentationPar
         p.sigmaFrames = 1.0;
     const auto f = features(p);
     const int band = MotionSimilarityGraph::bandFor(p.sigmaFrames, kTemporalTolerance, f->frameCount());
-    if (m_caching == Caching::Interactive) {
-        graph(p); // the cached w, unless W came from the graph cache after w moved to another band
-        if (const auto& similarity = m_cache->similarity[featureKey(Purpose::Segmentation, p)]; similarity && similarity->maxOffset() == band)
-            return similarity->neighbourSimilarity();
-    }
+    graph(p); // computes w unless W came from the graph cache after w moved to another band
+    const auto curve = m_cache->neighbourCurves.find(featureKey(Purpose::Segmentation, p));
+    if (curve != m_cache->neighbourCurves.end() && curve->second.first == band)
+        return curve->second.second;
     // w's bandwidth depends on the band: compute this band's.
     return FrameSimilarity::compute(f->values, band).neighbourSimilarity();
 }

@@ -328,22 +328,31 @@ JointTrajectories ForwardKinematics::computeDrawing(const Motion& motion) const
     if (motion.channelCount != m_channelCount)
         throw std::invalid_argument("ForwardKinematics: motion has " + std::to_string(motion.channelCount)
                                     + " channels per frame, skeleton expects " + std::to_string(m_channelCount));
-    const size_t n = m_joints.size();
     JointTrajectories result;
     result.frameCount = motion.frameCount();
-    result.jointCount = int(n + m_endSites.size());
+    result.jointCount = drawingPointCount();
     result.positions.resize(size_t(result.frameCount) * size_t(result.jointCount));
+    for (int f = 0; f < result.frameCount; ++f)
+        computeDrawingFrame(motion.frame(f), motion.anglesInDegrees,
+                            std::span<glm::dvec3>(result.positions.data() + size_t(f) * size_t(result.jointCount),
+                                                  size_t(result.jointCount)));
+    return result;
+}
+
+void ForwardKinematics::computeDrawingFrame(std::span<const double> channels, bool anglesInDegrees,
+                                            std::span<glm::dvec3> points) const
+{
+    const size_t n = m_joints.size();
+    if (points.size() != n + m_endSites.size())
+        throw std::invalid_argument("ForwardKinematics: " + std::to_string(points.size()) + " drawing points given, "
+                                    + std::to_string(n + m_endSites.size()) + " needed");
     std::vector<glm::dvec3> tips(n);
     std::vector<glm::dmat3> rotations(n);
-    for (int f = 0; f < result.frameCount; ++f) {
-        glm::dvec3* out = result.positions.data() + size_t(f) * size_t(result.jointCount);
-        computeFrame(motion.frame(f), motion.anglesInDegrees, tips, rotations, std::span<glm::dvec3>(out, n));
-        for (size_t e = 0; e < m_endSites.size(); ++e) {
-            const size_t j = size_t(m_endSiteJoints[e]);
-            out[n + e] = out[j] + rotations[j] * (m_c[j] * m_endSites[e]);
-        }
+    computeFrame(channels, anglesInDegrees, tips, rotations, points.first(n));
+    for (size_t e = 0; e < m_endSites.size(); ++e) {
+        const size_t j = size_t(m_endSiteJoints[e]);
+        points[n + e] = points[j] + rotations[j] * (m_c[j] * m_endSites[e]);
     }
-    return result;
 }
 
 std::vector<int> ForwardKinematics::drawingParents() const

@@ -80,6 +80,11 @@ public:
     /// (in joint order). drawingParents() gives each point's parent point (-1 for joints[0]).
     JointTrajectories computeDrawing(const Motion& motion) const;
     std::vector<int> drawingParents() const;
+    int drawingPointCount() const { return int(m_joints.size() + m_endSites.size()); }
+    /// computeDrawing for one Motion row: `points` must hold drawingPointCount() entries
+    /// (std::invalid_argument otherwise). A viewer that shows one frame at a time calls this
+    /// instead of holding every frame (an hour at 120 fps would be ~400 MB of points).
+    void computeDrawingFrame(std::span<const double> channels, bool anglesInDegrees, std::span<glm::dvec3> points) const;
 
     /// Rotation matrix (column vectors) of three elementary rotations by `angles` (radians;
     /// angles.x about X, .y about Y, .z about Z) applied in `order`, first letter first.

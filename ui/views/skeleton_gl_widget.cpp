@@ -57,27 +57,17 @@ void SkeletonGlWidget::releaseGl()
     m_glReady = false;
 }
 
-void SkeletonGlWidget::setTrajectories(std::shared_ptr<const JointTrajectories> trajectories,
-                                       std::vector<int> parents, std::vector<bool> leftSide, int firstFrame,
-                                       double fps)
+void SkeletonGlWidget::setPoses(std::shared_ptr<const SkeletonPoses> poses)
 {
-    m_trajectories = std::move(trajectories);
-    m_parents = std::move(parents);
-    m_leftSide = std::move(leftSide);
-    m_leftSide.resize(m_parents.size(), false);
-    m_firstFrame = firstFrame;
-    m_fps = fps > 0.0 ? fps : 120.0;
-    m_frame = firstFrame;
-    if (m_trajectories && m_trajectories->frameCount > 0 && m_trajectories->jointCount > 0) {
-        glm::dvec3 lo(1e30), hi(-1e30);
-        for (const glm::dvec3& p : m_trajectories->positions) {
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-        m_boundsMin = glm::vec3(lo);
-        m_boundsMax = glm::vec3(hi);
+    m_poses = std::move(poses);
+    m_firstFrame = m_poses ? m_poses->firstFrame() : 1;
+    m_fps = m_poses && m_poses->fps() > 0.0 ? m_poses->fps() : 120.0;
+    m_frame = m_firstFrame;
+    if (hasPoses()) {
+        m_boundsMin = m_poses->boundsMin();
+        m_boundsMax = m_poses->boundsMax();
         // The lowest point any joint reaches is the floor (CMU floors sit near y = 0, not exactly).
-        m_groundHeight = float(lo.y);
+        m_groundHeight = m_boundsMin.y;
     } else {
         m_boundsMin = glm::vec3(-1.0f);
         m_boundsMax = glm::vec3(1.0f);
@@ -88,17 +78,22 @@ void SkeletonGlWidget::setTrajectories(std::shared_ptr<const JointTrajectories> 
     update();
 }
 
+bool SkeletonGlWidget::hasPoses() const
+{
+    return m_poses && m_poses->frameCount() > 0 && m_poses->pointCount() > 0;
+}
+
 void SkeletonGlWidget::frameAll()
 {
     // Frame the figure at the current frame (not the whole capture area, where it looks
     // tiny); following the root then keeps it in view as it walks around.
     glm::vec3 lo(-0.5f), hi(0.5f);
-    if (m_trajectories && m_trajectories->frameCount > 0 && m_trajectories->jointCount > 0) {
+    if (hasPoses()) {
         const int row = currentRow();
-        lo = hi = glm::vec3(m_trajectories->at(row, 0));
-        for (int j = 1; j < m_trajectories->jointCount; ++j) {
-            lo = glm::min(lo, glm::vec3(m_trajectories->at(row, j)));
-            hi = glm::max(hi, glm::vec3(m_trajectories->at(row, j)));
+        lo = hi = m_poses->at(row, 0);
+        for (int j = 1; j < m_poses->pointCount(); ++j) {
+            lo = glm::min(lo, m_poses->at(row, j));
+            hi = glm::max(hi, m_poses->at(row, j));
         }
     }
     const glm::vec3 centre = 0.5f * (lo + hi);
@@ -106,26 +101,26 @@ void SkeletonGlWidget::frameAll()
     const float extent = glm::length(m_boundsMax - m_boundsMin);
     m_camera.setDistanceLimits(0.2f, std::max(50.0f, extent * 5.0f));
     m_camera.frame(centre, radius);
-    if (m_trajectories) m_followOffset = m_camera.target() - rootAt(currentRow());
+    if (hasPoses()) m_followOffset = m_camera.target() - rootAt(currentRow());
     update();
 }
 
 int SkeletonGlWidget::currentRow() const
 {
-    if (!m_trajectories || m_trajectories->frameCount == 0) return 0;
-    return std::clamp(m_frame - m_firstFrame, 0, m_trajectories->frameCount - 1);
+    if (!m_poses || m_poses->frameCount() == 0) return 0;
+    return std::clamp(m_frame - m_firstFrame, 0, m_poses->frameCount() - 1);
 }
 
 glm::vec3 SkeletonGlWidget::rootAt(int row) const
 {
-    return m_trajectories && m_trajectories->jointCount > 0 ? glm::vec3(m_trajectories->at(row, 0)) : glm::vec3(0.0f);
+    return hasPoses() ? m_poses->at(row, 0) : glm::vec3(0.0f);
 }
 
 void SkeletonGlWidget::setFrame(int frameNumber)
 {
     if (frameNumber == m_frame) return;
     m_frame = frameNumber;
-    if (m_followRoot && m_trajectories) m_camera.setTarget(rootAt(currentRow()) + m_followOffset);
+    if (m_followRoot && hasPoses()) m_camera.setTarget(rootAt(currentRow()) + m_followOffset);
     m_poseDirty = true;
     update();
 }
@@ -143,7 +138,7 @@ void SkeletonGlWidget::setFollowRoot(bool follow)
     if (follow == m_followRoot) return;
     m_followRoot = follow;
     // Keep whatever offset the user has panned to; the target then moves with the root.
-    if (follow && m_trajectories) m_followOffset = m_camera.target() - rootAt(currentRow());
+    if (follow && hasPoses()) m_followOffset = m_camera.target() - rootAt(currentRow());
     update();
 }
 
@@ -232,18 +227,19 @@ void SkeletonGlWidget::uploadPose()
 {
     std::vector<float> bones, joints;
     m_boneVertexCount = m_jointCount = 0;
-    if (m_trajectories && m_trajectories->frameCount > 0) {
+    if (hasPoses()) {
         const int row = currentRow();
         glm::vec3 colour = kNeutralBone;
         if (m_hasOverlay) colour = toVec(SegmentPalette::colour(m_overlay.labelOf(m_overlay.segmentAt(m_frame))));
-        const int n = std::min(int(m_parents.size()), m_trajectories->jointCount);
+        const std::vector<int>& parents = m_poses->parents();
+        const int n = m_poses->pointCount();
         for (int j = 0; j < n; ++j) {
-            const glm::vec3 end(m_trajectories->at(row, j));
+            const glm::vec3 end = m_poses->at(row, j);
             joints.insert(joints.end(), {end.x, end.y, end.z});
-            const int parent = m_parents[std::size_t(j)];
+            const int parent = parents[std::size_t(j)];
             if (parent < 0 || parent >= n) continue;
-            const glm::vec3 start(m_trajectories->at(row, parent));
-            const glm::vec3 c = m_leftSide[std::size_t(j)] ? colour * 0.62f : colour;
+            const glm::vec3 start = m_poses->at(row, parent);
+            const glm::vec3 c = m_poses->leftSide()[std::size_t(j)] ? colour * 0.62f : colour;
             bones.insert(bones.end(), {start.x, start.y, start.z, c.r, c.g, c.b, end.x, end.y, end.z, c.r, c.g, c.b});
         }
     }
@@ -304,7 +300,7 @@ void SkeletonGlWidget::paintGL()
     QPainter p(this);
     p.setRenderHint(QPainter::TextAntialiasing);
     QString text;
-    if (m_trajectories && m_trajectories->frameCount > 0) {
+    if (hasPoses()) {
         const int row = currentRow();
         text = tr("frame %1   %2 s").arg(m_firstFrame + row).arg((row) / m_fps, 0, 'f', 2);
         if (m_hasOverlay) text += tr("   segment %1").arg(m_overlay.segmentAt(m_frame) + 1);
@@ -334,7 +330,7 @@ void SkeletonGlWidget::mouseMoveEvent(QMouseEvent* event)
     } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
         const float h = float(std::max(1, height()));
         m_camera.pan(float(delta.x()) / h, -float(delta.y()) / h);
-        if (m_followRoot && m_trajectories) m_followOffset = m_camera.target() - rootAt(currentRow());
+        if (m_followRoot && hasPoses()) m_followOffset = m_camera.target() - rootAt(currentRow());
     } else {
         return;
     }

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "core/skeleton/joint_trajectories.h"
 #include "ui/views/orbit_camera.h"
 #include "ui/views/segment_overlay.h"
+#include "ui/views/skeleton_poses.h"
 
 #include <QOpenGLBuffer>
 #include <QOpenGLFunctions_3_3_Core>
@@ -27,11 +27,9 @@ public:
     explicit SkeletonGlWidget(QWidget* parent = nullptr);
     ~SkeletonGlWidget() override;
 
-    /// parents[j] is point j's parent (-1 for the top); a segment is drawn from each point to
-    /// its parent. Trajectories row r is source frame firstFrame + r. `leftSide[j]` darkens
-    /// left-side segments so the figure reads in 3D. Point 0 is the root the camera follows.
-    void setTrajectories(std::shared_ptr<const JointTrajectories> trajectories, std::vector<int> parents,
-                         std::vector<bool> leftSide, int firstFrame, double fps);
+    /// The clip's points, drawn from each point to its parent; point 0 is the root the camera
+    /// follows. Null: nothing to draw.
+    void setPoses(std::shared_ptr<const SkeletonPoses> poses);
     void setFrame(int frameNumber);
     void setOverlay(const SegmentOverlay& overlay);
     void setFollowRoot(bool follow);
@@ -63,9 +61,9 @@ private:
     glm::vec3 rootAt(int row) const;
     bool buildProgram(QOpenGLShaderProgram& program, const char* vert, const char* geom, const char* frag);
 
-    std::shared_ptr<const JointTrajectories> m_trajectories;
-    std::vector<int> m_parents;
-    std::vector<bool> m_leftSide;
+    bool hasPoses() const;
+
+    std::shared_ptr<const SkeletonPoses> m_poses;
     int m_firstFrame = 1;
     double m_fps = 120.0;
     int m_frame = INT_MIN;

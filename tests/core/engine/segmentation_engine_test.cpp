@@ -627,6 +627,9 @@ TEST(SegmentationEngine, AClipTooLongToKeepWBesideWBuildsWInPlaceAndGivesTheSame
     EXPECT_EQ(r.cuts, reference.cuts);
     EXPECT_EQ(r.labels, reference.labels);
     EXPECT_DOUBLE_EQ(r.ncutValue, reference.ncutValue);
+    // The views' curve comes from the w that became W, not from a second band.
+    SegmentationEngine unlimitedEngine(clip);
+    EXPECT_EQ(interactive.neighbourSimilarity(params), unlimitedEngine.neighbourSimilarity(unlimited));
     // A sigma change recomputes w (none was kept) and still answers like a fresh engine.
     SegmentationParams other = params;
     other.sigmaFrames = 2e9;
