@@ -12,10 +12,6 @@
 
 namespace motioncuts {
 
-namespace {
-constexpr int TickMs = 5;
-}
-
 LibraryBenchmark::LibraryBenchmark(MainWindow* window, const QString& folder)
     : QObject(window)
     , m_window(window)
@@ -24,37 +20,25 @@ LibraryBenchmark::LibraryBenchmark(MainWindow* window, const QString& folder)
     connect(library, &LibraryDocument::updateStarted, this, [this](int clips) {
         m_clips = clips;
         m_clock.start();
-        m_lastTickNs = 0;
-        m_ticker.start();
+        m_stalls.start();
     });
     connect(library, &LibraryDocument::updateFinished, this, [this](const QString& summary) {
-        m_ticker.stop();
+        m_stalls.stop();
         const double seconds = m_clock.nsecsElapsed() / 1e9;
         QTextStream(stdout) << "library: " << m_clips << " clips in " << QString::number(seconds, 'f', 2) << " s ("
                             << QString::number(m_clips / std::max(seconds, 1e-9), 'f', 2) << " clips/s); GUI thread's longest stall "
-                            << QString::number(m_longestStallNs / 1e6, 'f', 1) << " ms (target < 50 ms); " << summary << '\n';
+                            << QString::number(m_stalls.longestStallMs(), 'f', 1) << " ms (target < 50 ms); " << summary << '\n';
         QCoreApplication::exit(0);
     });
     connect(library, &LibraryDocument::failed, this, [](const QString& message) {
         QTextStream(stderr) << "motioncuts: " << message << '\n';
     });
-    m_ticker.setInterval(TickMs);
-    m_ticker.setTimerType(Qt::PreciseTimer);
-    connect(&m_ticker, &QTimer::timeout, this, &LibraryBenchmark::tick);
     // Once the window is on screen (its first paint and GL set-up are not what is measured),
     // with a fresh library file, so every clip is segmented.
     QTimer::singleShot(1000, this, [this, library, folder] {
         if (!library->open(folder, m_scratch.filePath(QStringLiteral("benchmark.mclib"))))
             QCoreApplication::exit(1);
     });
-}
-
-void LibraryBenchmark::tick()
-{
-    const qint64 now = m_clock.nsecsElapsed();
-    if (m_lastTickNs > 0)
-        m_longestStallNs = std::max(m_longestStallNs, now - m_lastTickNs - qint64(TickMs) * 1000000);
-    m_lastTickNs = now;
 }
 
 } // namespace motioncuts

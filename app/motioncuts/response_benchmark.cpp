@@ -34,9 +34,10 @@ ResponseBenchmark::ResponseBenchmark(MainWindow* window, int repeats)
         m_window->repaint();
         const double ms = double(nowNs() - m_startNs) / 1e6;
         QTextStream out(stdout);
-        if (m_sample < 0)
+        if (m_sample < 0) {
             out << "first run (features + graph, cold): " << QString::number(ms, 'f', 1) << " ms\n";
-        else {
+            m_stalls.start(); // the window's first paint and GL set-up are not what is measured
+        } else {
             m_millis.push_back(ms);
             out << "sigma change " << m_sample + 1 << ": " << QString::number(ms, 'f', 1) << " ms\n";
         }
@@ -63,7 +64,8 @@ void ResponseBenchmark::next()
         const double median = sorted[sorted.size() / 2];
         QTextStream(stdout) << "sigma change -> cuts on screen: median " << QString::number(median, 'f', 1) << " ms, min "
                             << QString::number(sorted.front(), 'f', 1) << " ms, max " << QString::number(sorted.back(), 'f', 1)
-                            << " ms over " << sorted.size() << " changes (target < 250 ms)\n";
+                            << " ms over " << sorted.size() << " changes (target < 250 ms); GUI thread's longest stall "
+                            << QString::number(m_stalls.longestStallMs(), 'f', 1) << " ms (target < 50 ms)\n";
         QCoreApplication::exit(0);
         return;
     }

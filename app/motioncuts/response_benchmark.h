@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "app/motioncuts/gui_stall_meter.h"
+
 #include <QObject>
 #include <QString>
 
@@ -12,7 +14,8 @@ class MainWindow;
 
 /// `motioncuts --benchmark-response CLIP [--repeat N]`: measures the time from a sigma
 /// change in the parameter panel to the new cuts painted in every view (the editor's hot
-/// path; target < 250 ms on 86_01.amc), prints each sample and the median, then quits.
+/// path; target < 250 ms on 86_01.amc), prints each sample and the median, and the GUI
+/// thread's longest stall over the changes (target < 50 ms), then quits.
 class ResponseBenchmark : public QObject {
     Q_OBJECT
 public:
@@ -27,6 +30,7 @@ private:
     qint64 m_startNs = 0;
     double m_baseSigma = 150.0;
     std::vector<double> m_millis;
+    GuiStallMeter m_stalls;
 };
 
 } // namespace motioncuts
