@@ -4,9 +4,12 @@
 #include "core/graph/banded_matrix.h"
 #include "ui/views/segment_palette.h"
 
+#include <QApplication>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPointer>
 #include <QToolTip>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
@@ -67,17 +70,44 @@ void MsgHeatmap::setPlayhead(int frame)
 
 void MsgHeatmap::rebuild()
 {
+    const std::uint64_t job = m_build.start();
+    if (!m_w || m_w->size() == 0) {
+        install(job, HeatmapImage());
+        return;
+    }
+    HeatmapImage::Options options;
+    options.scale = m_logScale ? ColourMap::Scale::Log : ColourMap::Scale::Linear;
+    options.reduction = HeatmapImage::Reduction::Max; // thin structures survive downsampling
+    // The build reads every band entry: ~1 ms per million. A long clip's W (an hour at 30 fps,
+    // sigma 5 s: 150 million) would hold the GUI thread for most of a second, so it is built
+    // on the pool and shown when done (the previous image meanwhile); a newer graph wins.
+    if (std::size_t(m_w->size()) * std::size_t(m_w->bandwidth() + 1) <= kSynchronousEntries) {
+        install(job, HeatmapImage::build(*m_w, options));
+        return;
+    }
+    m_heatmap = HeatmapImage(); // the old image's layout does not fit the new W
     m_scaled = QImage();
     m_lastHoverRow = m_lastHoverColumn = -1;
-    if (!m_w || m_w->size() == 0) {
-        m_heatmap = HeatmapImage();
-    } else {
-        HeatmapImage::Options options;
-        options.scale = m_logScale ? ColourMap::Scale::Log : ColourMap::Scale::Linear;
-        options.reduction = HeatmapImage::Reduction::Max; // thin structures survive downsampling
-        m_heatmap = HeatmapImage::build(*m_w, options);
-    }
     update();
+    QPointer<MsgHeatmap> self(this);
+    (void)QtConcurrent::run([self, job, w = m_w, options] {
+        HeatmapImage image = HeatmapImage::build(*w, options);
+        QMetaObject::invokeMethod(qApp, [self, job, image = std::move(image)]() mutable {
+            if (self)
+                self->install(job, std::move(image));
+        }, Qt::QueuedConnection);
+    });
+}
+
+void MsgHeatmap::install(std::uint64_t job, HeatmapImage image)
+{
+    if (!m_build.isCurrent(job))
+        return;
+    m_heatmap = std::move(image);
+    m_scaled = QImage();
+    m_lastHoverRow = m_lastHoverColumn = -1;
+    update();
+    emit heatmapReady();
 }
 
 QRectF MsgHeatmap::imageRect() const
@@ -209,7 +239,7 @@ void MsgHeatmap::paintEvent(QPaintEvent*)
     const QRectF legendArea(r.right() + 6, r.top(), kLegendWidth, r.height());
     if (m_heatmap.isNull()) {
         p.setPen(palette().color(QPalette::WindowText));
-        p.drawText(rect(), Qt::AlignCenter, tr("No similarity graph yet"));
+        p.drawText(rect(), Qt::AlignCenter, m_w ? tr("Drawing the similarity graph…") : tr("No similarity graph yet"));
         return;
     }
     const QSize side = r.size().toSize();

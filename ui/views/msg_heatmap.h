@@ -3,10 +3,13 @@
 
 #include "ui/views/heatmap_image.h"
 #include "ui/views/segment_overlay.h"
+#include "ui/workers/newest_job.h"
 
 #include <QWidget>
 
 #include <climits>
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -20,12 +23,16 @@ class BandedMatrix;
 /// j is W(i, j) over working frames, frame i growing downwards and j to the right, coloured
 /// with viridis (linear or log) and a legend. Each segment's diagonal block is outlined in
 /// its colour; ground-truth cuts are circles on both axes with faint dashed lines, reported
-/// cuts squares. The image is built once per graph/scale change (HeatmapImage) and painting
-/// only scales that cached image and draws the overlays, so repaints stay cheap at 5,000
-/// frames. Frame numbers in the API are source frame numbers.
+/// cuts squares. The image is built once per graph/scale change (HeatmapImage; on the thread
+/// pool for a graph of more than kSynchronousEntries band entries, heatmapReady() when shown)
+/// and painting only scales that cached image and draws the overlays, so repaints stay cheap
+/// at any length. Frame numbers in the API are source frame numbers.
 class MsgHeatmap : public QWidget {
     Q_OBJECT
 public:
+    /// Graphs up to this many band entries (N x (band + 1)) are drawn at once, ~4 ms.
+    static constexpr std::size_t kSynchronousEntries = std::size_t(4) << 20;
+
     explicit MsgHeatmap(QWidget* parent = nullptr);
 
     /// Shares ownership of `w`; frameNumbers[k] is the source frame of working frame k
@@ -53,6 +60,8 @@ signals:
     void hoverEnded();
     /// Click: seek to the column's source frame (the x axis).
     void seekRequested(int frame);
+    /// The image of the current graph and scale is on screen.
+    void heatmapReady();
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -63,6 +72,7 @@ protected:
 
 private:
     void rebuild();
+    void install(std::uint64_t job, HeatmapImage image);
     bool cellAt(const QPointF& pos, int& row, int& column) const;
     /// Working-frame position of the boundary before source frame `frame` (0 .. N).
     double edgeBefore(int frame) const;
@@ -78,6 +88,7 @@ private:
     bool m_logScale = false;
     int m_playhead = INT_MIN;
     HeatmapImage m_heatmap;
+    NewestJob m_build; ///< the latest rebuild(); an older one's image is dropped
     mutable QImage m_scaled; // m_heatmap's image at the current on-screen size
     QImage m_legendBar;
     int m_lastHoverRow = -1, m_lastHoverColumn = -1;

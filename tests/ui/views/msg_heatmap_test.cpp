@@ -6,6 +6,7 @@
 #include "ui/views/segment_palette.h"
 
 #include <QSignalSpy>
+#include <QTest>
 
 #include <gtest/gtest.h>
 
@@ -99,4 +100,40 @@ TEST_F(HeatmapFixture, LogScaleRebuildsTheImage)
     EXPECT_EQ(view.heatmap().colourMap().scale(), motioncuts::ColourMap::Scale::Log);
     EXPECT_NE(view.heatmap().image(), before);
     EXPECT_THROW(view.setGraph(w, {1, 2, 3}), std::invalid_argument);
+}
+
+TEST(MsgHeatmapLongGraph, IsDrawnOffTheGuiThreadAndTheNewestGraphWins)
+{
+    // Above kSynchronousEntries the image is built on the pool: setGraph returns at once, the
+    // view says it is drawing, and the image that arrives is the one a direct build gives.
+    auto graph = [](int n, int band, float scale) {
+        auto w = std::make_shared<BandedMatrix>(n, band);
+        for (int i = 0; i < n; ++i)
+            for (int o = 0; o <= band && i + o < n; ++o) w->upperRow(i)[o] = scale * float(std::exp(-o / 300.0));
+        return w;
+    };
+    const int n = 3000, band = 1500;
+    ASSERT_GT(std::size_t(n) * std::size_t(band + 1), MsgHeatmap::kSynchronousEntries);
+    std::vector<int> frames(n);
+    for (int k = 0; k < n; ++k) frames[std::size_t(k)] = k + 1;
+    MsgHeatmap view;
+    view.resize(600, 520);
+    QSignalSpy ready(&view, &MsgHeatmap::heatmapReady);
+    const auto first = graph(n, band, 0.5f), second = graph(n, band, 1.0f);
+    view.setGraph(first, frames);
+    EXPECT_TRUE(view.heatmap().isNull()); // not drawn yet; hover finds no cell meanwhile
+    view.setGraph(second, frames);        // before the first build is in: it must not show
+    ASSERT_TRUE(ready.wait(10000));
+    QTest::qWait(200); // the first build's late result, if it were installed, would be in by now
+    EXPECT_EQ(ready.count(), 1);
+    motioncuts::HeatmapImage::Options options;
+    options.reduction = motioncuts::HeatmapImage::Reduction::Max;
+    const motioncuts::HeatmapImage expected = motioncuts::HeatmapImage::build(*second, options);
+    ASSERT_FALSE(view.heatmap().isNull());
+    EXPECT_EQ(view.heatmap().image(), expected.image());
+    EXPECT_FLOAT_EQ(view.heatmap().reducedValue(0, 0), 1.0f);
+    // A short graph after a long one is drawn at once.
+    auto small = graph(100, 20, 1.0f);
+    view.setGraph(small, std::vector<int>(frames.begin(), frames.begin() + 100));
+    EXPECT_EQ(view.heatmap().frameCount(), 100);
 }
