@@ -2,6 +2,8 @@
 // motioncuts-cli: inspect, segment, evaluate and export Acclaim ASF/AMC clips.
 #include "command_line.h"
 
+#include "core/engine/heap_reuse.h"
+
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -16,6 +18,7 @@ int main(int argc, char** argv)
         const std::string text = motioncuts::cli::CommandLine::versionText() + '\n';
         return std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0 ? 0 : 1;
     }
+    motioncuts::reuseFreedHeapMemory(); // batch, library and the evaluations run many segmentations
     motioncuts::cli::CommandLine commandLine;
     return commandLine.run(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);
 }

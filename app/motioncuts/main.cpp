@@ -11,6 +11,7 @@
 #include "app/motioncuts/library_benchmark.h"
 #include "app/motioncuts/response_benchmark.h"
 #include "app/motioncuts/screenshot_runner.h"
+#include "core/engine/heap_reuse.h"
 
 #include <QApplication>
 #include <QByteArray>
@@ -22,10 +23,6 @@
 #include <QTimer>
 
 #include <algorithm>
-
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 namespace {
 
@@ -59,16 +56,7 @@ void setApplicationNames()
 
 int main(int argc, char* argv[])
 {
-#if defined(__GLIBC__)
-    // Every sigma change allocates W, the refinement's W and the label matrices anew (a few MB
-    // each); by default glibc maps such blocks fresh or trims them away after use, so each run
-    // pays the kernel zeroing its pages again. Kept in the heap instead (blocks up to 64 MB,
-    // up to 256 MB of free heap retained): 86_01, sigma change -> cuts on screen 156-163 ->
-    // 103-106 ms, the GUI thread's longest stall 157-160 -> 80-88 ms (3 alternating runs of 9
-    // changes each, dev build under xvfb-run). An hour's W (600 MB) is still mapped and freed.
-    mallopt(M_MMAP_THRESHOLD, 64 << 20);
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
-#endif
+    motioncuts::reuseFreedHeapMemory(); // every sigma change allocates W anew
     // --help and --version must work without a display, so they are answered before any
     // GUI object exists (QCommandLineParser::process exits after printing them).
     for (int i = 1; i < argc; ++i) {

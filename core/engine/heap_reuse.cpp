@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+#include "core/engine/heap_reuse.h"
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+namespace motioncuts {
+
+void reuseFreedHeapMemory()
+{
+#if defined(__GLIBC__)
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
+
+} // namespace motioncuts
