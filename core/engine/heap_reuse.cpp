@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/engine/heap_reuse.h"
 
+#include <cstdlib> // defines __GLIBC__ (via <features.h>) before it is tested
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif

@@ -12,3 +12,4 @@ motioncuts_add_test(format_neutral_segmentation_test SOURCES format_neutral_segm
 # Real threads on the engine; the tsan preset runs it under ThreadSanitizer.
 motioncuts_add_test(engine_concurrency_test SOURCES engine_concurrency_test.cpp
   LIBS motioncuts::core_engine motioncuts::core_io PROPERTIES LABELS concurrency)
+motioncuts_add_test(heap_reuse_test SOURCES heap_reuse_test.cpp LIBS motioncuts::core_engine)
