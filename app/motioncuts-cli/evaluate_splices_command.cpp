@@ -319,9 +319,11 @@ std::vector<Row> tableRows(const EvaluateSplicesOptions& options)
     return rows;
 }
 
-/// The ARI over a whole library of splices: every frame's library-wide label against the
-/// name of its behaviour (behaviours of one name are one class in every splice).
-double libraryAri(const std::vector<std::vector<int>>& labels, const std::vector<const GroundTruth*>& truths)
+/// The ARI over a whole library of splices: every frame's library-wide label (segments cut at
+/// cuts[c]) against the name of its behaviour (behaviours of one name are one class in every
+/// splice).
+double libraryAri(const std::vector<std::vector<int>>& cuts, const std::vector<std::vector<int>>& labels,
+                  const std::vector<const GroundTruth*>& truths)
 {
     std::map<std::string, int> classes;
     int labelCount = 0;
@@ -333,10 +335,7 @@ double libraryAri(const std::vector<std::vector<int>>& labels, const std::vector
     }
     Eigen::MatrixXd total = Eigen::MatrixXd::Zero(labelCount, int(classes.size()));
     for (size_t c = 0; c < truths.size(); ++c) {
-        std::vector<int> cuts;
-        for (const GroundTruthCut& cut : truths[c]->cuts)
-            cuts.push_back(cut.frame);
-        const Eigen::MatrixXd overlap = labelContingency(cuts, labels[c], *truths[c]);
+        const Eigen::MatrixXd overlap = labelContingency(cuts[c], labels[c], *truths[c]);
         // labelContingency numbers this splice's classes in order of first appearance.
         std::map<std::string, int> local;
         for (const GroundTruthSegment& s : truths[c]->segments)
@@ -375,7 +374,7 @@ void printLibraryScores(const std::vector<std::shared_ptr<const Clip>>& clips, c
                 labels.mergeThreshold = thresholds[t];
             else
                 labels.behaviours = int(names.size());
-            ari[t].push_back(libraryAri(LibraryBehaviours::groupClips(library, cuts, SegmentationParams{}, labels), truthOf));
+            ari[t].push_back(libraryAri(cuts, LibraryBehaviours::groupClips(library, cuts, SegmentationParams{}, labels), truthOf));
         }
     }
     if (ari[0].empty())

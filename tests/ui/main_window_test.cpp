@@ -98,11 +98,7 @@ protected:
 
 TEST_F(MainWindowTest, ShowsTheSameCutsAsADirectCoreCallAfterASigmaChange)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     openClip8601(150, 7);
     EXPECT_EQ(window->session()->cuts()->cuts(), directCuts(window->session()->params()));
 
@@ -120,11 +116,7 @@ TEST_F(MainWindowTest, ShowsTheSameCutsAsADirectCoreCallAfterASigmaChange)
 
 TEST_F(MainWindowTest, RapidParameterChangesNeverShowAStaleResult)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     openClip8601(150, 7);
     QSignalSpy applied(window->session(), &EditorSession::segmentationApplied);
     QDoubleSpinBox* sigma = window->parameterPanel()->sigmaFramesBox();
@@ -145,11 +137,7 @@ TEST_F(MainWindowTest, RapidParameterChangesNeverShowAStaleResult)
 
 TEST_F(MainWindowTest, DraggingACutIsOneUndoStep)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     openClip8601(150, 7);
     ASSERT_GE(window->session()->cuts()->cuts().size(), 2u);
     const std::vector<int> before = window->session()->cuts()->cuts();
@@ -178,11 +166,7 @@ TEST_F(MainWindowTest, DraggingACutIsOneUndoStep)
 
 TEST_F(MainWindowTest, AskingBeforeAnAutomaticRunReplacesHandEdits)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     openClip8601(150, 7);
     const int cut = window->session()->cuts()->cuts()[0];
     emit window->timeline()->cutDragFinished(0, cut, cut + 30);
@@ -205,11 +189,7 @@ TEST_F(MainWindowTest, AskingBeforeAnAutomaticRunReplacesHandEdits)
 
 TEST_F(MainWindowTest, AMalformedClipShowsFileAndLineAndKeepsTheOpenClip)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     openClip8601(150, 7);
     const auto openClip = window->session()->clip();
 
@@ -242,11 +222,7 @@ TEST_F(MainWindowTest, AMalformedClipShowsFileAndLineAndKeepsTheOpenClip)
 
 TEST_F(MainWindowTest, GroundTruthScoresFollowTheCuts)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/groundtruth/groundtruth_86_120fps.csv");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/groundtruth/groundtruth_86_120fps.csv"));
     openClip8601(150, 7);
     ASSERT_TRUE(window->session()->openGroundTruth(shared("cmu/86/groundtruth/groundtruth_86_120fps.csv")));
     EditorSession* truth = window->session();
@@ -272,11 +248,7 @@ TEST_F(MainWindowTest, GroundTruthScoresFollowTheCuts)
 
 TEST_F(MainWindowTest, ExportWritesFilesTheReadersAccept)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     openClip8601(150, 7);
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
@@ -348,11 +320,7 @@ TEST_F(MainWindowTest, WriteFailuresAreShownWithFileAndReason)
 
 TEST_F(MainWindowTest, ProjectSaveAndRestoreRoundTrip)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     openClip8601(120, 6);
     const int cut = window->session()->cuts()->cuts()[2];
     emit window->similarityPlot()->cutDragFinished(2, cut, cut + 45);
@@ -383,11 +351,7 @@ TEST_F(MainWindowTest, ProjectSaveAndRestoreRoundTrip)
 
 TEST_F(MainWindowTest, TheSegmentModelPassesTheTesterWhileEditing)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     QAbstractItemModelTester tester(window->segmentModel(), QAbstractItemModelTester::FailureReportingMode::Fatal);
     openClip8601(150, 7);
     window->playback()->seek(window->session()->cuts()->cuts()[0] + 10);

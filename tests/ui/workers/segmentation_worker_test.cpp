@@ -28,11 +28,7 @@ std::shared_ptr<const Clip> clip8601()
 
 TEST(SegmentationWorker, ResultEqualsADirectCoreCall)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     auto clip = clip8601();
     SegmentationWorker worker;
     worker.setClip(clip);
@@ -55,11 +51,7 @@ TEST(SegmentationWorker, ResultEqualsADirectCoreCall)
 
 TEST(SegmentationWorker, AThousandChangesEndWithTheNewestResultOnly)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     auto clip = clip8601();
     SegmentationWorker worker;
     worker.setClip(clip);
@@ -96,11 +88,7 @@ TEST(SegmentationWorker, AThousandChangesEndWithTheNewestResultOnly)
 
 TEST(SegmentationWorker, ImpossibleParametersReportAFailureNotACrash)
 {
-    {
-        // The macro parameter is called `path`, so the argument must be a variable of that name.
-        const std::filesystem::path path = motioncuts::test::sharedFile("cmu/86/86_01.amc");
-        MOTIONCUTS_REQUIRE_SHARED(path);
-    }
+    MOTIONCUTS_REQUIRE_SHARED(motioncuts::test::sharedFile("cmu/86/86_01.amc"));
     SegmentationWorker worker;
     worker.setClip(clip8601());
     QSignalSpy failures(&worker, &SegmentationWorker::failed);
