@@ -39,6 +39,18 @@ if(MOTIONCUTS_NATIVE_ARCH)
   add_compile_options(-march=native -Wno-uninitialized -Wno-maybe-uninitialized)
 endif()
 
+# About 60 test programs, the editor and the Python module link with debug info: BFD ld
+# takes 6.8 s for motioncuts_cli_test where lld takes 1.2 s, which is minutes of every clean
+# build on two cores. lld (Debian lld) is used when the compiler accepts it.
+option(MOTIONCUTS_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
+if(MOTIONCUTS_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld MOTIONCUTS_LINKER_LLD)
+  if(MOTIONCUTS_LINKER_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 # Warnings are a per-target property, applied through this interface target.
 add_library(motioncuts_warnings INTERFACE)
 target_compile_options(motioncuts_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local

@@ -57,28 +57,54 @@ std::vector<int> groupSegments(const std::vector<SegmentRows>& segmentRows, cons
     for (int s = 0, i = 0; s < segments; ++s)
         for (int row : rows[size_t(s)])
             S.row(i++) = segmentRows[size_t(s)].features->row(row);
+    // Squared distances between the samples, i > j only (the kernel is symmetric and exp(0)
+    // = 1 on the diagonal), packed column by column; the Gram products come a panel of
+    // columns at a time so that no m x m matrix is allocated.
     const Eigen::VectorXd norms = S.rowwise().squaredNorm();
-    Eigen::MatrixXd D2 = (norms.replicate(1, m) + norms.transpose().replicate(m, 1) - 2.0 * S * S.transpose()).cwiseMax(0.0);
-    std::vector<double> upper;
-    upper.reserve(size_t(m) * size_t(m - 1) / 2);
-    for (int i = 0; i < m; ++i)
-        for (int j = i + 1; j < m; ++j)
-            upper.push_back(D2(i, j));
-    std::nth_element(upper.begin(), upper.begin() + std::ptrdiff_t(upper.size() / 2), upper.end());
-    const double h2 = std::max(upper[upper.size() / 2], 1e-12);
-    const Eigen::MatrixXd K = (-D2 / (2.0 * h2)).array().exp().matrix();
+    std::vector<double> pairs;
+    pairs.reserve(size_t(m) * size_t(m - 1) / 2);
+    constexpr int kPanel = 64;
+    Eigen::MatrixXd panel;
+    for (int j0 = 0; j0 < m; j0 += kPanel) {
+        const int width = std::min(kPanel, m - j0);
+        panel.noalias() = S.bottomRows(m - j0) * S.middleRows(j0, width).transpose();
+        for (int c = 0; c < width; ++c) {
+            const int j = j0 + c;
+            for (int i = j + 1; i < m; ++i)
+                pairs.push_back(std::max(0.0, norms[i] + norms[j] - 2.0 * panel(i - j0, c)));
+        }
+    }
+    std::vector<double> selection = pairs;
+    std::nth_element(selection.begin(), selection.begin() + std::ptrdiff_t(selection.size() / 2), selection.end());
+    const double h2 = std::max(selection[selection.size() / 2], 1e-12);
+    Eigen::Map<Eigen::ArrayXd> kernel(pairs.data(), Eigen::Index(pairs.size()));
+    kernel = (kernel * (-1.0 / (2.0 * h2))).exp();
 
     // Mean kernel value between the samples of two segments; MMD^2 = kss + ktt - 2 kst.
-    std::vector<int> start(size_t(segments) + 1, 0);
-    for (int s = 0; s < segments; ++s)
+    std::vector<int> start(size_t(segments) + 1, 0), segmentOf(static_cast<size_t>(m));
+    for (int s = 0; s < segments; ++s) {
         start[size_t(s) + 1] = start[size_t(s)] + int(rows[size_t(s)].size());
-    Eigen::MatrixXd meanK(segments, segments);
-    for (int a = 0; a < segments; ++a)
-        for (int b = a; b < segments; ++b) {
-            const int ra = start[size_t(a)], na = start[size_t(a) + 1] - ra;
-            const int rb = start[size_t(b)], nb = start[size_t(b) + 1] - rb;
-            meanK(a, b) = meanK(b, a) = K.block(ra, rb, na, nb).mean();
+        std::fill(segmentOf.begin() + start[size_t(s)], segmentOf.begin() + start[size_t(s) + 1], s);
+    }
+    // Column j of the packed triangle holds rows j+1..m-1: each segment's rows are one run.
+    Eigen::MatrixXd sumK = Eigen::MatrixXd::Zero(segments, segments); // lower triangle: a >= b
+    for (int j = 0, offset = 0; j < m; offset += m - 1 - j, ++j) {
+        const int b = segmentOf[size_t(j)];
+        for (int a = b; a < segments; ++a) {
+            const int first = std::max(start[size_t(a)], j + 1), end = start[size_t(a) + 1];
+            if (end > first)
+                sumK(a, b) += kernel.segment(offset + first - (j + 1), end - first).sum();
         }
+    }
+    Eigen::MatrixXd meanK(segments, segments);
+    for (int a = 0; a < segments; ++a) {
+        const double na = start[size_t(a) + 1] - start[size_t(a)];
+        meanK(a, a) = (2.0 * sumK(a, a) + na) / (na * na);
+        for (int b = 0; b < a; ++b) {
+            const double nb = start[size_t(b) + 1] - start[size_t(b)];
+            meanK(a, b) = meanK(b, a) = sumK(a, b) / (na * nb);
+        }
+    }
     Eigen::MatrixXd distance(segments, segments);
     for (int a = 0; a < segments; ++a)
         for (int b = 0; b < segments; ++b)

@@ -19,7 +19,7 @@ motioncuts_add_benchmark(read_benchmark SOURCES read_benchmark.cpp LIBS motioncu
 if(TARGET motioncuts::ui)
   motioncuts_add_benchmark(heatmap_benchmark SOURCES heatmap_benchmark.cpp LIBS motioncuts::ui)
 endif()
-motioncuts_add_benchmark(segment_benchmark SOURCES segment_benchmark.cpp LIBS motioncuts::core_segment)
+motioncuts_add_benchmark(segment_benchmark SOURCES segment_benchmark.cpp LIBS motioncuts::core_segment motioncuts::core_engine)
 motioncuts_add_benchmark(baseline_benchmark SOURCES baseline_benchmark.cpp
   LIBS motioncuts::core_segment motioncuts::core_features motioncuts::core_io)
 # Feature extraction and its PCA on 86_01 at 30 and 120 fps.

@@ -2,8 +2,10 @@
 // Speed of the graph and Ncut stages on synthetic clips shaped like CMU 86_01 (N = 1,145
 // working frames at 30 fps, 4,579 at 120 fps; 7 behaviours) and a long 15,000-frame clip.
 // Run: ./segment_benchmark --benchmark_min_time=0.5
+#include "core/engine/heap_reuse.h"
 #include "core/graph/frame_similarity.h"
 #include "core/graph/motion_similarity_graph.h"
+#include "core/segment/behaviour_labels.h"
 #include "core/segment/exact_ncut.h"
 #include "core/segment/spectral_ncut.h"
 
@@ -13,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <vector>
 
 namespace motioncuts {
 namespace {
@@ -77,6 +80,41 @@ void BM_BuildW(benchmark::State& state)
     state.counters["MB"] = double(f.W.memoryBytes()) / 1e6;
 }
 
+// One product y = W x, the Lanczos solver's unit of work; bytes = the float band it streams.
+void BM_Multiply(benchmark::State& state)
+{
+    const Fixture& f = fixture(int(state.range(0)));
+    std::vector<double> x(size_t(f.W.size()), 1.0), y(x.size());
+    for (auto _ : state) {
+        f.W.multiply(x.data(), y.data());
+        benchmark::DoNotOptimize(y.data());
+    }
+    state.counters["band"] = f.W.bandwidth();
+    state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(f.W.memoryBytes()));
+}
+
+// The bound for BM_Multiply: one vectorised pass reading the same bytes (W's band).
+void BM_ReadBand(benchmark::State& state)
+{
+    const Fixture& f = fixture(int(state.range(0)));
+    const Eigen::Map<const Eigen::VectorXf> band(f.W.upperRow(0), Eigen::Index(f.W.memoryBytes() / sizeof(float)));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(band.sum());
+    state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(f.W.memoryBytes()));
+}
+
+// Behaviour labels of K equal segments (what every run ends with).
+void BM_BehaviourLabels(benchmark::State& state)
+{
+    const Fixture& f = fixture(int(state.range(0)));
+    const int k = int(state.range(1));
+    std::vector<int> cuts;
+    for (int s = 1; s < k; ++s)
+        cuts.push_back(int(f.features.rows()) * s / k);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(behaviourLabels(f.features, cuts));
+}
+
 void BM_Spectral(benchmark::State& state)
 {
     const Fixture& f = fixture(int(state.range(0)));
@@ -101,10 +139,24 @@ void BM_Exact(benchmark::State& state)
 
 BENCHMARK(BM_FrameSimilarity)->Arg(1145)->Arg(4579)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildW)->Arg(1145)->Arg(4579)->Arg(15000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Multiply)->Arg(1145)->Arg(4579)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReadBand)->Arg(1145)->Arg(4579)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BehaviourLabels)->Args({1145, 7})->Args({4579, 14})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Spectral)->Args({1145, 7})->Args({4579, 7})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact)->Args({1145, 7})->Args({4579, 7})->Args({15000, 10})->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace motioncuts
 
-BENCHMARK_MAIN();
+// Like the programs that run many segmentations, keep freed blocks in the heap: otherwise
+// every iteration pays the kernel for fresh pages and that, not the code, is timed.
+int main(int argc, char** argv)
+{
+    motioncuts::reuseFreedHeapMemory();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -405,8 +405,12 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
     drawValueAxis(p, plot, lo, hi);
     drawTimeAxis(p, plot);
 
-    // The curve, reduced to min/max per pixel column when there are more points than pixels.
-    QPolygonF line;
+    // The curve. With more points than pixel columns it is reduced to each column's min and
+    // max: the outline becomes one vertical span per column and the filled area the upper
+    // envelope, so painting costs O(columns) whatever the zoom (a zig-zag polygon through
+    // every min and max costs the antialiasing rasteriser seconds on an hour of capture).
+    QPolygonF line;              // sparse: every point; dense: the upper envelope
+    std::vector<QLineF> spans;   // dense only: min..max per column, joined to the previous
     if (!m_frames.empty()) {
         const auto begin = std::lower_bound(m_frames.begin(), m_frames.end(), int(std::floor(m_viewStart)));
         const auto end = std::upper_bound(m_frames.begin(), m_frames.end(), int(std::ceil(m_viewEnd)));
@@ -414,15 +418,20 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
         std::size_t k1 = std::size_t(end - m_frames.begin());
         if (k0 > 0) --k0; // one point past each edge so the line reaches the border
         if (k1 < m_frames.size()) ++k1;
-        line.reserve(int(std::min<std::size_t>(k1 - k0, std::size_t(plot.width() * 2 + 4))));
+        const bool dense = double(k1 - k0) > plot.width();
+        line.reserve(int(std::min<std::size_t>(k1 - k0, std::size_t(plot.width() + 4))));
         int column = INT_MIN;
-        double colMin = 0, colMax = 0;
+        double colMin = 0, colMax = 0, previous = 0;
+        bool hasPrevious = false;
         auto flush = [&]() {
             if (column == INT_MIN) return;
             line << QPointF(column, yFor(colMax));
-            if (colMin != colMax) line << QPointF(column, yFor(colMin));
+            const double a = hasPrevious ? std::max(colMax, previous) : colMax;
+            const double b = hasPrevious ? std::min(colMin, previous) : colMin;
+            spans.emplace_back(QPointF(column + 0.5, yFor(a)), QPointF(column + 0.5, yFor(b)));
         };
-        const bool dense = double(k1 - k0) > plot.width();
+        if (dense)
+            spans.reserve(std::size_t(plot.width() + 4));
         for (std::size_t k = k0; k < k1; ++k) {
             const double x = xForFrame(m_frames[k]);
             const double v = m_values[k];
@@ -433,12 +442,14 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
             const int c = int(std::floor(x));
             if (c != column) {
                 flush();
+                hasPrevious = column != INT_MIN;
                 column = c;
                 colMin = colMax = v;
             } else {
                 colMin = std::min(colMin, v);
                 colMax = std::max(colMax, v);
             }
+            previous = v;
         }
         if (dense) flush();
     }
@@ -447,8 +458,23 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
     p.setClipRect(plot);
     p.setRenderHint(QPainter::Antialiasing, true);
     if (line.size() >= 2) {
-        QPolygonF area = line;
-        area << QPointF(line.back().x(), bottom) << QPointF(line.front().x(), bottom);
+        // The area under the curve: one polygon per segment, made of the points over it only.
+        auto areaBetween = [&](double x0, double x1) {
+            const auto first = std::lower_bound(line.begin(), line.end(), x0,
+                                                [](const QPointF& q, double x) { return q.x() < x; });
+            const auto last = std::upper_bound(line.begin(), line.end(), x1,
+                                               [](double x, const QPointF& q) { return x < q.x(); });
+            QPolygonF area;
+            area.reserve(int(last - first) + 4);
+            for (auto it = first == line.begin() ? first : first - 1; it != line.end(); ++it) {
+                area << *it;
+                if (it >= last) break;
+            }
+            if (area.size() >= 2)
+                area << QPointF(area.back().x(), bottom) << QPointF(area.front().x(), bottom);
+            return area;
+        };
+        p.setPen(Qt::NoPen);
         if (m_hasOverlay) {
             for (int s = 0; s < m_overlay.segmentCount(); ++s) {
                 double x0, x1;
@@ -458,19 +484,24 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
                 p.setClipRect(QRectF(x0, top, x1 - x0, plot.height()), Qt::IntersectClip);
                 QColor c = SegmentPalette::colour(m_overlay.labelOf(s));
                 c.setAlpha(s == m_overlay.selectedSegment ? 230 : 170);
-                p.setPen(Qt::NoPen);
                 p.setBrush(c);
-                p.drawPolygon(area);
+                p.drawPolygon(areaBetween(x0, x1));
                 p.restore();
             }
         } else {
-            p.setPen(Qt::NoPen);
             p.setBrush(QColor(0xB0, 0xC4, 0xDE, 140));
-            p.drawPolygon(area);
+            p.drawPolygon(areaBetween(plot.left() - 1, plot.right() + 1));
         }
-        p.setPen(QPen(QColor(0x20, 0x20, 0x20), 1.4));
         p.setBrush(Qt::NoBrush);
-        p.drawPolyline(line);
+        if (spans.empty()) {
+            p.setPen(QPen(QColor(0x20, 0x20, 0x20), 1.4));
+            p.drawPolyline(line);
+        } else {
+            p.setRenderHint(QPainter::Antialiasing, false); // pixel-aligned columns
+            p.setPen(QPen(QColor(0x20, 0x20, 0x20), 1.0));
+            p.drawLines(spans.data(), int(spans.size()));
+            p.setRenderHint(QPainter::Antialiasing, true);
+        }
     }
     // Each segment's behaviour name at the foot of its band, on the filled curve, where it fits.
     if (m_hasOverlay && !m_frames.empty()) {

@@ -167,8 +167,10 @@ TEST(GmmSegmenter, CancelsThroughProgress)
     GmmSegmenterParams params;
     params.tolerance = 0.0;
     int calls = 0;
-    const Segmentation s = GmmSegmenter::segment(x, kFps, 3, params, [&](double) { return ++calls < 3; });
+    // Cancelled at the second iteration's report: EM can reach an exact fixed point (objective
+    // unchanged, "converged" even at tolerance 0) by the third, as it does with -march=native.
+    const Segmentation s = GmmSegmenter::segment(x, kFps, 3, params, [&](double) { return ++calls < 2; });
     EXPECT_EQ(s.status, SegmentationStatus::Cancelled);
     EXPECT_TRUE(s.cuts.empty());
-    EXPECT_EQ(calls, 3);
+    EXPECT_EQ(calls, 2);
 }
