@@ -27,8 +27,9 @@ void BandedMatrix::multiply(const double* x, double* y) const
         const double xi = x[i];
         double acc = 0.0;
         // Upper part contributes to y[i]; its mirror contributes to y[i + o]. The sum is
-        // vectorised (lanes summed at the end: the order, not the precision, changes), which
-        // makes a spectral solve's products 3x faster than the strict left-to-right sum.
+        // vectorised (lanes summed at the end: the order, not the precision, changes): the
+        // strict left-to-right sum made a spectral solve 3x (4,579 frames) to 6x (1,145)
+        // slower, and its cuts on the shared clips are the same.
 #pragma omp simd reduction(+ : acc)
         for (int o = 1; o <= last; ++o) {
             const double v = row[o];
