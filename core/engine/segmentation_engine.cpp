@@ -18,8 +18,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -167,10 +169,14 @@ std::vector<int> refineCuts(const BandedMatrix& fineW, const std::vector<int>& c
     return refined.cuts;
 }
 
+/// Behaviour labels of the segments between `cuts`, one per segment.
+using LabelsOf = std::function<std::vector<int>(const std::vector<int>& cuts)>;
+
 /// Runs result.params.method on the features / W (then refines the cuts on `fineW` if given)
 /// and maps the cuts to source frame numbers.
 void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatrix& features, const BandedMatrix& W,
-                 const BandedMatrix* fineW, int minSegmentFrames, const ProgressCallback& progress)
+                 const BandedMatrix* fineW, int minSegmentFrames, const LabelsOf& labelsOf,
+                 const ProgressCallback& progress)
 {
     const SegmentationParams& params = result.params;
     // With a refinement the first solve reports up to 0.6, the refinement the rest.
@@ -223,9 +229,7 @@ void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatr
     if (isNcutMethod(params.method)) {
         // The solvers number the segments (or, spectral, their embedding's clusters); a label
         // should instead name a behaviour wherever it recurs.
-        BehaviourLabelParams labelParams;
-        labelParams.behaviours = params.behaviours;
-        segmentation.labels = behaviourLabels(features.values, segmentation.cuts, labelParams);
+        segmentation.labels = labelsOf(segmentation.cuts);
     }
     if (!std::isfinite(segmentation.ncutValue))
         segmentation.ncutValue = contiguousNcutValue(W, segmentation.cuts);
@@ -252,6 +256,15 @@ struct SegmentationEngine::Cache {
     /// w(i, i+1) of the last w computed per feature key, and its band: the views' curve,
     /// kept when w itself is turned into W (N floats instead of recomputing the band).
     std::map<FeatureKey, std::pair<int, std::vector<float>>> neighbourCurves;
+    /// The last run's labels and what they were computed from: a sigma change that leaves
+    /// the cuts where they were (the usual case) does not group the same segments again.
+    struct Labels {
+        FeatureKey features;
+        int behaviours = 0;
+        std::vector<int> cuts;
+        std::vector<int> labels;
+    };
+    std::optional<Labels> lastLabels;
 };
 
 SegmentationEngine::SegmentationEngine(std::shared_ptr<const Clip> clip, Caching caching)
@@ -475,7 +488,19 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
                     if (ncut && params.refineCuts && params.featureSet == FeatureSet::Windowed) {
                         fineW = graphFor(Purpose::Refinement, params, subRange(progress, 0.8, 0.9));
                     }
-                    segmentWith(result, *m_clip, *featureMatrix, *W, fineW.get(), minSegmentFrames,
+                    const FeatureKey labelKey = featureKey(Purpose::Segmentation, params);
+                    const LabelsOf labelsOf = [&](const std::vector<int>& cuts) {
+                        auto& last = m_cache->lastLabels;
+                        if (last && last->features == labelKey && last->behaviours == params.behaviours
+                            && last->cuts == cuts)
+                            return last->labels;
+                        BehaviourLabelParams labelParams;
+                        labelParams.behaviours = params.behaviours;
+                        last = Cache::Labels{labelKey, params.behaviours, cuts,
+                                             behaviourLabels(featureMatrix->values, cuts, labelParams)};
+                        return last->labels;
+                    };
+                    segmentWith(result, *m_clip, *featureMatrix, *W, fineW.get(), minSegmentFrames, labelsOf,
                                 subRange(progress, 0.9, 1.0));
                 }
             }

@@ -528,12 +528,47 @@ TEST(SegmentationEngine, CachedRunsEqualFreshRunsWhateverTheOrderOfSigmas)
         const SegmentationResult oneShot = SegmentationEngine(clip, SegmentationEngine::Caching::OneShot).run(params);
         EXPECT_EQ(r.cuts, fresh.cuts) << "sigma " << sigma;
         EXPECT_EQ(r.cuts, oneShot.cuts) << "sigma " << sigma;
+        EXPECT_EQ(r.labels, fresh.labels) << "sigma " << sigma;
         EXPECT_DOUBLE_EQ(r.ncutValue, fresh.ncutValue) << "sigma " << sigma;
         EXPECT_DOUBLE_EQ(r.ncutValue, oneShot.ncutValue) << "sigma " << sigma;
         const std::vector<float> curve = cached.neighbourSimilarity(params);
         EXPECT_EQ(curve, SegmentationEngine(clip).neighbourSimilarity(params)) << "sigma " << sigma;
         EXPECT_EQ(curve, SegmentationEngine(clip, SegmentationEngine::Caching::OneShot).neighbourSimilarity(params));
     }
+}
+
+TEST(SegmentationEngine, ReusedLabelsAreThoseOfTheCutsTheFeaturesAndTheBehaviourCount)
+{
+    // The engine keeps the last run's labels; every run must still get the labels a fresh
+    // engine gives, whether the cuts, the behaviour count or the features changed or not.
+    const auto clip = makeClip(1800, 30.0, true, 300);
+    SegmentationEngine cached(clip);
+    SegmentationParams params;
+    params.sigmaFrames = 90.0;
+    params.k = 6;
+    std::vector<SegmentationParams> sequence;
+    for (double sigma : {90.0, 89.0, 88.0}) // nearby sigmas: the same cuts, labels reused
+        sequence.push_back(params), sequence.back().sigmaFrames = sigma;
+    sequence.push_back(params), sequence.back().behaviours = 2; // same cuts, other grouping
+    sequence.push_back(params), sequence.back().k = 4;          // other cuts
+    sequence.push_back(params), sequence.back().featureSet = FeatureSet::JointAngles;
+    sequence.push_back(params);
+    bool sawSameCuts = false, sawOtherGrouping = false;
+    std::vector<int> previousCuts, previousLabels;
+    for (size_t i = 0; i < sequence.size(); ++i) {
+        const SegmentationResult r = cached.run(sequence[i]);
+        const SegmentationResult fresh = SegmentationEngine(clip).run(sequence[i]);
+        ASSERT_EQ(r.cuts, fresh.cuts) << "run " << i;
+        EXPECT_EQ(r.labels, fresh.labels) << "run " << i;
+        if (i > 0 && r.cuts == previousCuts) {
+            sawSameCuts = true;
+            sawOtherGrouping |= r.labels != previousLabels;
+        }
+        previousCuts = r.cuts;
+        previousLabels = r.labels;
+    }
+    EXPECT_TRUE(sawSameCuts) << "no two consecutive runs kept their cuts: the reuse was not exercised";
+    EXPECT_TRUE(sawOtherGrouping) << "behaviours = 2 on the same cuts should regroup them";
 }
 
 // --- memory budget --------------------------------------------------------------------------
