@@ -88,7 +88,8 @@ std::vector<int> groupSegments(const std::vector<SegmentRows>& segmentRows, cons
     }
     // Column j of the packed triangle holds rows j+1..m-1: each segment's rows are one run.
     Eigen::MatrixXd sumK = Eigen::MatrixXd::Zero(segments, segments); // lower triangle: a >= b
-    for (int j = 0, offset = 0; j < m; offset += m - 1 - j, ++j) {
+    Eigen::Index offset = 0; // of column j in `kernel` (m^2 / 2 may pass INT_MAX in a library)
+    for (int j = 0; j < m; offset += m - 1 - j, ++j) {
         const int b = segmentOf[size_t(j)];
         for (int a = b; a < segments; ++a) {
             const int first = std::max(start[size_t(a)], j + 1), end = start[size_t(a) + 1];
