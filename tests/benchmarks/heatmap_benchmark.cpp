@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 using namespace motioncuts;
 
@@ -32,6 +33,18 @@ std::shared_ptr<BandedMatrix> makeGraph(int n, int band)
             row[o] = float(std::exp(-o / 450.0) * (((i / 700) == ((i + o) / 700)) ? 1.0 : 0.2));
     }
     return w;
+}
+
+// Twelve equal segments over `frames` (source frame numbers), ground truth on the cuts.
+SegmentOverlay twelveSegments(const std::vector<int>& frames)
+{
+    const int n = int(frames.size());
+    SegmentOverlay overlay;
+    overlay.firstFrame = frames.front();
+    overlay.lastFrame = frames.back();
+    for (int k = 1; k < 12; ++k) overlay.cuts.push_back(frames[std::size_t(k * n / 12)]);
+    overlay.groundTruthCuts = overlay.cuts;
+    return overlay;
 }
 
 void BM_HeatmapImageBuild(benchmark::State& state)
@@ -60,12 +73,7 @@ void BM_MsgHeatmapPaint(benchmark::State& state)
     view.setGraph(w, frames);
     if (std::size_t(n) * std::size_t(w->bandwidth() + 1) > MsgHeatmap::kSynchronousEntries)
         built.exec();
-    SegmentOverlay overlay;
-    overlay.firstFrame = 1;
-    overlay.lastFrame = frames.back();
-    for (int k = 1; k < 12; ++k) overlay.cuts.push_back(1 + 4 * (k * n / 12));
-    overlay.groundTruthCuts = overlay.cuts;
-    view.setOverlay(overlay);
+    view.setOverlay(twelveSegments(frames));
     QImage target(view.size(), QImage::Format_ARGB32_Premultiplied);
     view.render(&target); // first paint scales the cached image to the widget size
     int frame = 1;
@@ -90,12 +98,7 @@ void BM_SimilarityPlotPaint(benchmark::State& state)
     SimilarityPlot plot;
     plot.resize(1400, 240);
     plot.setCurve(values, frames);
-    SegmentOverlay overlay;
-    overlay.firstFrame = 1;
-    overlay.lastFrame = frames.back();
-    for (int k = 1; k < 12; ++k) overlay.cuts.push_back(1 + 4 * (k * n / 12));
-    overlay.groundTruthCuts = overlay.cuts;
-    plot.setOverlay(overlay);
+    plot.setOverlay(twelveSegments(frames));
     const QPointF centre(plot.width() / 2.0, plot.height() / 2.0);
     for (int z = 0; z < zoomSteps; ++z) { // the wheel, as a user zooms in
         QWheelEvent wheel(centre, plot.mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
