@@ -421,13 +421,15 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
         const bool dense = double(k1 - k0) > plot.width();
         line.reserve(int(std::min<std::size_t>(k1 - k0, std::size_t(plot.width() + 4))));
         int column = INT_MIN;
-        double colMin = 0, colMax = 0, previous = 0;
+        // joinTo: the last value of the column before the current one, so that each span
+        // reaches it and a steep stretch of curve stays connected.
+        double colMin = 0, colMax = 0, last = 0, joinTo = 0;
         bool hasPrevious = false;
         auto flush = [&]() {
             if (column == INT_MIN) return;
             line << QPointF(column, yFor(colMax));
-            const double a = hasPrevious ? std::max(colMax, previous) : colMax;
-            const double b = hasPrevious ? std::min(colMin, previous) : colMin;
+            const double a = hasPrevious ? std::max(colMax, joinTo) : colMax;
+            const double b = hasPrevious ? std::min(colMin, joinTo) : colMin;
             spans.emplace_back(QPointF(column + 0.5, yFor(a)), QPointF(column + 0.5, yFor(b)));
         };
         if (dense)
@@ -443,13 +445,14 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
             if (c != column) {
                 flush();
                 hasPrevious = column != INT_MIN;
+                joinTo = last;
                 column = c;
                 colMin = colMax = v;
             } else {
                 colMin = std::min(colMin, v);
                 colMax = std::max(colMax, v);
             }
-            previous = v;
+            last = v;
         }
         if (dense) flush();
     }
@@ -464,12 +467,8 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
                                                 [](const QPointF& q, double x) { return q.x() < x; });
             const auto last = std::upper_bound(line.begin(), line.end(), x1,
                                                [](double x, const QPointF& q) { return x < q.x(); });
-            QPolygonF area;
-            area.reserve(int(last - first) + 4);
-            for (auto it = first == line.begin() ? first : first - 1; it != line.end(); ++it) {
-                area << *it;
-                if (it >= last) break;
-            }
+            // One point past each end, so that the clipped polygon reaches the segment's edges.
+            QPolygonF area(first == line.begin() ? first : first - 1, last == line.end() ? last : last + 1);
             if (area.size() >= 2)
                 area << QPointF(area.back().x(), bottom) << QPointF(area.front().x(), bottom);
             return area;
