@@ -137,6 +137,23 @@ void BM_Exact(benchmark::State& state)
     state.counters["band"] = f.W.bandwidth();
 }
 
+// The refinement's solve: the same K with every cut held within a window around the optimum's
+// (radius 30 frames = the default 1 s window at 30 fps, 120 at 120 fps).
+void BM_ExactInWindows(benchmark::State& state)
+{
+    const Fixture& f = fixture(int(state.range(0)));
+    const int k = int(state.range(1));
+    const int radius = int(state.range(2));
+    ExactNcutParams params;
+    params.minSegmentFrames = 30;
+    const Segmentation free = ExactNcut::segment(f.W, k, params);
+    for (int cut : free.cuts)
+        params.cutWindows.emplace_back(std::max(1, cut - radius), std::min(f.W.size() - 1, cut + radius));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(ExactNcut::segment(f.W, k, params));
+    state.counters["band"] = f.W.bandwidth();
+}
+
 BENCHMARK(BM_FrameSimilarity)->Arg(1145)->Arg(4579)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildW)->Arg(1145)->Arg(4579)->Arg(15000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Multiply)->Arg(1145)->Arg(4579)->Unit(benchmark::kMicrosecond);
@@ -144,6 +161,7 @@ BENCHMARK(BM_ReadBand)->Arg(1145)->Arg(4579)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BehaviourLabels)->Args({1145, 7})->Args({4579, 14})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Spectral)->Args({1145, 7})->Args({4579, 7})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact)->Args({1145, 7})->Args({4579, 7})->Args({15000, 10})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactInWindows)->Args({1145, 7, 30})->Args({4579, 7, 120})->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace motioncuts

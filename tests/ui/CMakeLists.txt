@@ -43,6 +43,7 @@ motioncuts_add_ui_test(ui_export_dialog_test NEEDS_DISPLAY SOURCES dialogs/expor
 motioncuts_add_ui_test(ui_segmentation_worker_test SOURCES workers/segmentation_worker_test.cpp)
 motioncuts_add_ui_test(ui_clip_load_worker_test SOURCES workers/clip_load_worker_test.cpp)
 motioncuts_add_ui_test(ui_segment_exporter_test SOURCES workers/segment_exporter_test.cpp)
+motioncuts_add_ui_test(ui_background_release_test SOURCES workers/background_release_test.cpp)
 motioncuts_add_ui_test(ui_main_window_test NEEDS_DISPLAY SOURCES main_window_test.cpp)
 motioncuts_add_ui_test(ui_main_window_size_test NEEDS_DISPLAY SOURCES main_window_size_test.cpp)
 

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "ui/session/cut_document.h"
 
+#include "ui/workers/background_release.h"
 #include "ui/workers/segmentation_output.h"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace motioncuts {
 
@@ -34,7 +36,7 @@ void CutDocument::setRun(std::shared_ptr<const SegmentationOutput> run)
 {
     if (run == m_run)
         return;
-    m_run = std::move(run);
+    releaseInBackground(std::exchange(m_run, std::move(run)));
     emit runChanged();
 }
 

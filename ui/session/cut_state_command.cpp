@@ -2,6 +2,9 @@
 #include "ui/session/cut_state_command.h"
 
 #include "ui/session/cut_document.h"
+#include "ui/workers/background_release.h"
+
+#include <utility>
 
 namespace motioncuts {
 
@@ -21,6 +24,12 @@ CutStateCommand::CutStateCommand(CutDocument* document, CutState after, const QS
     , m_gesture(options.gesture)
 {
     setText(text);
+}
+
+CutStateCommand::~CutStateCommand()
+{
+    releaseInBackground(std::move(m_runBefore));
+    releaseInBackground(std::move(m_runAfter));
 }
 
 void CutStateCommand::redo()

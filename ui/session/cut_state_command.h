@@ -34,6 +34,8 @@ public:
     /// Captures the document's current state as "before"; a hand edit of its own step.
     CutStateCommand(CutDocument* document, CutState after, const QString& text);
     CutStateCommand(CutDocument* document, CutState after, const QString& text, Options options);
+    /// Its runs are released off the GUI thread (clearing the stack may free their graphs).
+    ~CutStateCommand() override;
 
     void redo() override;
     void undo() override;

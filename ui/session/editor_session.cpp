@@ -11,6 +11,7 @@
 #include "ui/session/cut_document.h"
 #include "ui/session/cut_state_command.h"
 #include "ui/session/project_file.h"
+#include "ui/workers/background_release.h"
 #include "ui/workers/clip_load_worker.h"
 #include "ui/workers/segment_exporter.h"
 #include "ui/workers/segmentation_worker.h"
@@ -20,6 +21,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <utility>
 
 namespace motioncuts {
 
@@ -209,7 +211,7 @@ void EditorSession::onClipLoadFailed(quint64 jobId, const QString& path, const Q
 
 void EditorSession::installClip(std::shared_ptr<const Clip> clip, const QString& path)
 {
-    m_clip = std::move(clip);
+    releaseInBackground(std::exchange(m_clip, std::move(clip)));
     m_clipPath = QFileInfo(path).absoluteFilePath();
     m_projectPath.clear();
     m_firstResultForClip = true;

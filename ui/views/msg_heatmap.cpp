@@ -3,6 +3,7 @@
 
 #include "core/graph/banded_matrix.h"
 #include "ui/views/segment_palette.h"
+#include "ui/workers/background_release.h"
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace motioncuts {
 
@@ -42,7 +44,7 @@ void MsgHeatmap::setGraph(std::shared_ptr<const BandedMatrix> w, std::vector<int
 {
     if (w && std::size_t(w->size()) != frameNumbers.size())
         throw std::invalid_argument("MsgHeatmap::setGraph: frameNumbers must have one entry per row of W");
-    m_w = std::move(w);
+    releaseInBackground(std::exchange(m_w, std::move(w)));
     m_frames = m_w ? std::move(frameNumbers) : std::vector<int>{};
     rebuild();
 }

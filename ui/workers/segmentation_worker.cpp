@@ -4,12 +4,14 @@
 #include "core/engine/segmentation_engine.h"
 #include "core/io/parse_error.h"
 #include "ui/metatypes.h"
+#include "ui/workers/background_release.h"
 
 #include <QElapsedTimer>
 #include <QMetaObject>
 
 #include <exception>
 #include <stdexcept>
+#include <utility>
 
 namespace motioncuts {
 
@@ -31,7 +33,8 @@ SegmentationWorker::~SegmentationWorker()
 void SegmentationWorker::setClip(std::shared_ptr<const Clip> clip)
 {
     cancel();
-    m_engine = clip ? std::make_shared<SegmentationEngine>(std::move(clip)) : nullptr;
+    // The old engine's caches (features, graphs) may be the biggest thing the editor holds.
+    releaseInBackground(std::exchange(m_engine, clip ? std::make_shared<SegmentationEngine>(std::move(clip)) : nullptr));
 }
 
 std::uint64_t SegmentationWorker::request(const SegmentationParams& params)

@@ -7,10 +7,13 @@
 
 #include <QSignalSpy>
 #include <QTest>
+#include <QThreadPool>
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 using motioncuts::BandedMatrix;
 using motioncuts::MsgHeatmap;
@@ -136,4 +139,26 @@ TEST(MsgHeatmapLongGraph, IsDrawnOffTheGuiThreadAndTheNewestGraphWins)
     auto small = graph(100, 20, 1.0f);
     view.setGraph(small, std::vector<int>(frames.begin(), frames.begin() + 100));
     EXPECT_EQ(view.heatmap().frameCount(), 100);
+}
+
+TEST(MsgHeatmapLongGraph, TheGraphItReplacesIsFreedOffTheGuiThread)
+{
+    // Freeing an hour's W (~600 MB) unmaps it page by page: tens of ms the GUI must not wait.
+    std::atomic<int> freed{0};
+    std::thread::id freedOn;
+    std::shared_ptr<const BandedMatrix> old(new BandedMatrix(200, 20), [&](const BandedMatrix* w) {
+        freedOn = std::this_thread::get_id();
+        delete w;
+        ++freed;
+    });
+    std::vector<int> frames(200);
+    for (int k = 0; k < 200; ++k) frames[std::size_t(k)] = k + 1;
+    MsgHeatmap view;
+    view.setGraph(old, frames);
+    old.reset(); // the view is the only owner now
+    ASSERT_EQ(freed, 0);
+    view.setGraph(std::make_shared<BandedMatrix>(200, 20), frames);
+    QThreadPool::globalInstance()->waitForDone();
+    ASSERT_EQ(freed, 1);
+    EXPECT_NE(freedOn, std::this_thread::get_id());
 }
