@@ -5,6 +5,7 @@
 #include "ui/views/segment_palette.h"
 
 #include <QApplication>
+#include <QImage>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -40,6 +41,34 @@ double niceStep(double unitsPerPixel, double minPixels)
         if (base * m >= raw) return base * m;
     return base * 10.0;
 }
+
+/// The area under a dense curve as an image of `area` (widget coordinates): column x filled
+/// from the envelope point at x down to `bottom`, premultiplied, in the colour of the segment
+/// columnSegment[x - area.left()] (-1: none); the top pixel's alpha is its coverage.
+QImage denseAreaImage(const QRect& area, double bottom, const QPolygonF& envelope, const std::vector<int>& columnSegment,
+                      const std::vector<QRgb>& segmentColour)
+{
+    QImage image(area.size(), QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::transparent);
+    const int rows = area.height();
+    const auto stride = std::size_t(image.bytesPerLine() / 4);
+    QRgb* bits = reinterpret_cast<QRgb*>(image.bits());
+    for (const QPointF& point : envelope) {
+        const int c = int(point.x()) - area.left();
+        if (c < 0 || c >= area.width() || columnSegment[std::size_t(c)] < 0)
+            continue;
+        const QRgb colour = segmentColour[std::size_t(columnSegment[std::size_t(c)])];
+        const double yTop = point.y() - area.top(), yBottom = bottom - area.top();
+        for (int r = std::max(0, int(std::floor(yTop))); r < rows && r < yBottom; ++r) {
+            const double coverage = std::clamp(std::min(r + 1.0, yBottom) - std::max(double(r), yTop), 0.0, 1.0);
+            const int alpha = int(std::lround(qAlpha(colour) * coverage));
+            const QRgb pixel = qRgba(qRed(colour), qGreen(colour), qBlue(colour), alpha);
+            bits[std::size_t(r) * stride + std::size_t(c)] = qPremultiply(pixel);
+        }
+    }
+    return image;
+}
+
 } // namespace
 
 SimilarityPlot::SimilarityPlot(QWidget* parent) : QWidget(parent), m_playhead(INT_MIN)
@@ -474,7 +503,38 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
             return area;
         };
         p.setPen(Qt::NoPen);
-        if (m_hasOverlay) {
+        if (!spans.empty()) {
+            // Dense: the area is one column of pixels per envelope point, written into an image
+            // and drawn in one blit. Filled as polygons it took ~30 ms at whole-hour zoom: the
+            // antialiasing rasteriser crosses the jagged envelope on every scan line, and Qt
+            // hands each big fill to its thread pool (a futex wake-up per part).
+            std::vector<int> columnSegment;
+            std::vector<QRgb> segmentColour;
+            if (m_hasOverlay) {
+                for (int s = 0; s < m_overlay.segmentCount(); ++s) {
+                    QColor c = SegmentPalette::colour(m_overlay.labelOf(s));
+                    c.setAlpha(s == m_overlay.selectedSegment ? 230 : 170);
+                    segmentColour.push_back(c.rgba());
+                }
+            } else {
+                segmentColour.push_back(QColor(0xB0, 0xC4, 0xDE, 140).rgba());
+            }
+            const QRect area = plot.toAlignedRect();
+            columnSegment.assign(std::size_t(std::max(area.width(), 0)), -1);
+            if (m_hasOverlay) {
+                for (int s = 0; s < m_overlay.segmentCount(); ++s) {
+                    double x0, x1;
+                    segmentX(s, x0, x1);
+                    // A column belongs to the segment its centre is in.
+                    const int first = std::max(0, int(std::ceil(x0 - 0.5)) - area.left());
+                    for (int c = first; c < area.width() && area.left() + c + 0.5 < x1; ++c)
+                        columnSegment[std::size_t(c)] = s;
+                }
+            } else {
+                std::fill(columnSegment.begin(), columnSegment.end(), 0);
+            }
+            p.drawImage(area.topLeft(), denseAreaImage(area, bottom, line, columnSegment, segmentColour));
+        } else if (m_hasOverlay) {
             for (int s = 0; s < m_overlay.segmentCount(); ++s) {
                 double x0, x1;
                 segmentX(s, x0, x1);

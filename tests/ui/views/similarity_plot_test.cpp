@@ -2,7 +2,9 @@
 #include "ui/views/similarity_plot.h"
 
 #include "mouse_helpers.h"
+#include "ui/views/segment_palette.h"
 
+#include <QImage>
 #include <QSignalSpy>
 #include <QWheelEvent>
 
@@ -154,4 +156,59 @@ TEST(SimilarityPlot, RejectsMismatchedCurve)
 {
     SimilarityPlot plot;
     EXPECT_THROW(plot.setCurve({1.0f, 2.0f}, {1}), std::invalid_argument);
+}
+
+TEST(SimilarityPlot, ADenseCurveIsFilledInEachSegmentsColourBelowItsEnvelopeOnly)
+{
+    // 20,000 points on ~720 columns: the dense path (one column of area per pixel).
+    SimilarityPlot plot;
+    plot.resize(800, 240);
+    std::vector<float> values(20000, 0.8f);
+    std::vector<int> frames(values.size());
+    for (std::size_t k = 0; k < frames.size(); ++k)
+        frames[k] = int(k) + 1;
+    values[10000] = 0.2f; // the value range reaches down to 0.2
+    plot.setCurve(values, frames);
+    SegmentOverlay o;
+    o.firstFrame = 1;
+    o.lastFrame = 20000;
+    o.cuts = {10001};
+    o.labels = {0, 1};
+    o.selectedSegment = 1;
+    plot.setOverlay(o);
+    const QImage image = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    const QRectF r = plot.plotRect();
+    const double lo = 0.2 - 0.6 * 0.08, hi = 0.8 + 0.6 * 0.08; // the padded value range
+    const double yEnvelope = r.bottom() - (0.8 - lo) / (hi - lo) * r.height();
+    auto over = [](QColor top, QColor under) {
+        const double a = top.alphaF();
+        auto mix = [a](float t, float u) { return float(t * a + u * (1 - a)); };
+        return QColor::fromRgbF(mix(top.redF(), under.redF()), mix(top.greenF(), under.greenF()),
+                                mix(top.blueF(), under.blueF()));
+    };
+    auto expected = [&](int segment, bool underCurve) {
+        QColor band = motioncuts::SegmentPalette::colour(segment);
+        band.setAlpha(segment == 1 ? 90 : 38);
+        QColor c = over(band, plot.palette().color(QPalette::Base));
+        if (underCurve) {
+            QColor area = motioncuts::SegmentPalette::colour(segment);
+            area.setAlpha(segment == 1 ? 230 : 170);
+            c = over(area, c);
+        }
+        return c;
+    };
+    auto near = [](QColor a, QColor b) {
+        return std::abs(a.red() - b.red()) <= 3 && std::abs(a.green() - b.green()) <= 3 && std::abs(a.blue() - b.blue()) <= 3;
+    };
+    for (int segment : {0, 1}) {
+        const int x = int(r.left() + (segment == 0 ? 0.25 : 0.75) * r.width());
+        const QColor below = image.pixelColor(x, int((yEnvelope + r.bottom()) / 2));
+        const QColor above = image.pixelColor(x, int((yEnvelope + r.top()) / 2));
+        EXPECT_TRUE(near(below, expected(segment, true)))
+            << "segment " << segment << " under the curve: " << below.name().toStdString() << ", expected "
+            << expected(segment, true).name().toStdString();
+        EXPECT_TRUE(near(above, expected(segment, false)))
+            << "segment " << segment << " over the curve: " << above.name().toStdString() << ", expected "
+            << expected(segment, false).name().toStdString();
+    }
 }
