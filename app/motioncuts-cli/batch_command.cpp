@@ -14,6 +14,7 @@
 #include "core/io/cuts_writer.h"
 #include "core/library/clip_library.h"
 #include "core/library/parallel_for.h"
+#include "core/library/serial_task_queue.h"
 
 #include <CLI/CLI.hpp>
 
@@ -79,6 +80,18 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
     std::mutex printMutex;
     TerminalProgress progress("batch", err, TerminalProgress::stderrIsTerminal());
     const auto started = std::chrono::steady_clock::now();
+    auto finished = [&](const ClipOutcome& o) {
+        std::lock_guard lock(printMutex);
+        const size_t count = ++done;
+        std::string line = "[" + std::to_string(count) + "/" + std::to_string(mine.size()) + "] " + o.status + ' ' + o.clip;
+        if (o.status == "error")
+            line += ": " + o.detail;
+        progress.message(line, err);
+        progress.update(double(count) / double(mine.size()));
+    };
+    // The result files are written, flushed and renamed here, in the background, while the
+    // workers go on to their next clips.
+    SerialTaskQueue writes;
     parallelFor(mine.size(), jobs, [&](size_t i) {
         const fs::path relative = fs::relative(mine[i], input);
         fs::path result = output / relative;
@@ -87,6 +100,9 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
         o.clip = relative.generic_string();
         o.detail = result.string();
         const auto t0 = std::chrono::steady_clock::now();
+        auto seconds = [](auto since) {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+        };
         try {
             if (fs::exists(result)) {
                 o.status = "skipped";
@@ -95,26 +111,34 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
                 SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
                 const SegmentationResult r = engine.run(params);
                 const Motion& m = clip->motion;
-                fs::create_directories(result.parent_path());
-                writeCutsJson(result, toCutSegments(r, m.firstFrame, m.frameNumber(m.frameCount() - 1)),
-                              describeResult(r, mine[i].string(), m.fps));
-                o.status = "ok";
-                o.frames = m.frameCount();
-                o.segments = r.segmentCount();
+                o.seconds = seconds(t0);
+                writes.post([&o, &finished, seconds, result, frames = m.frameCount(), count = r.segmentCount(),
+                             segments = toCutSegments(r, m.firstFrame, m.frameNumber(m.frameCount() - 1)),
+                             description = describeResult(r, mine[i].string(), m.fps)] {
+                    const auto w0 = std::chrono::steady_clock::now();
+                    try {
+                        fs::create_directories(result.parent_path());
+                        writeCutsJson(result, segments, description);
+                        o.status = "ok";
+                        o.frames = frames;
+                        o.segments = count;
+                    } catch (const std::exception& e) {
+                        o.status = "error";
+                        o.detail = e.what();
+                    }
+                    o.seconds += seconds(w0);
+                    finished(o);
+                });
+                return;
             }
         } catch (const std::exception& e) {
             o.status = "error";
             o.detail = e.what();
         }
-        o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::lock_guard lock(printMutex);
-        const size_t finished = ++done;
-        std::string line = "[" + std::to_string(finished) + "/" + std::to_string(mine.size()) + "] " + o.status + ' ' + o.clip;
-        if (o.status == "error")
-            line += ": " + o.detail;
-        progress.message(line, err);
-        progress.update(double(finished) / double(mine.size()));
+        o.seconds = seconds(t0);
+        finished(o);
     });
+    writes.drain();
     progress.finish();
 
     // One summary per shard so that array tasks never write the same file; only shard 0

@@ -10,6 +10,7 @@ motioncuts_core_library(library
     library_behaviours.cpp
     library_updater.cpp
     parallel_for.cpp
+    serial_task_queue.cpp
   DEPENDS motioncuts::core_engine motioncuts::core_io motioncuts::core_skeleton)
 # The library file is JSON (nlohmann-json), kept out of the public headers as in core/io.
 find_package(nlohmann_json 3 REQUIRED)
