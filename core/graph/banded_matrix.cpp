@@ -7,14 +7,20 @@
 
 namespace motioncuts {
 
-BandedMatrix::BandedMatrix(int size, int bandwidth)
+BandedMatrix::BandedMatrix(int size, int bandwidth, Fill fill)
     : m_size(size)
     , m_bandwidth(std::min(bandwidth, std::max(size - 1, 0)))
+    , m_values(ZeroedAlignedAllocator<float>(fill == Fill::Zero))
 {
     if (size < 0 || bandwidth < 0)
         throw std::invalid_argument("BandedMatrix: negative size " + std::to_string(size) + " or bandwidth "
                                     + std::to_string(bandwidth));
-    m_values.resize(std::size_t(m_size) * std::size_t(stride())); // zeros from calloc
+    m_values.resize(std::size_t(m_size) * std::size_t(stride())); // zeros from calloc, or as malloc left them
+    if (fill == Fill::BandOnly)
+        for (int i = std::max(0, m_size - m_bandwidth); i < m_size; ++i) {
+            float* row = upperRow(i);
+            std::fill(row + (m_size - i), row + stride(), 0.0f); // past column N - 1
+        }
 }
 
 void BandedMatrix::multiply(const double* x, double* y) const

@@ -13,8 +13,15 @@ namespace motioncuts {
 /// slots past the last column are zero. Memory: N * (bandwidth + 1) floats.
 class BandedMatrix {
 public:
+    /// Zero: every entry 0. BandOnly: the slots past each row's last column are 0 and the
+    /// band's entries unspecified, for a caller that writes the whole band next (W from w:
+    /// a zero fill first is a pass over all of W, 84 MB at 120 fps, whenever the heap reuses
+    /// a block).
+    enum class Fill { Zero, BandOnly };
+
     BandedMatrix() = default;
-    BandedMatrix(int size, int bandwidth); ///< zero-filled; throws std::invalid_argument on negatives
+    /// Throws std::invalid_argument on negatives.
+    BandedMatrix(int size, int bandwidth, Fill fill = Fill::Zero);
 
     int size() const { return m_size; }
     int bandwidth() const { return m_bandwidth; }

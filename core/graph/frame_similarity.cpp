@@ -170,7 +170,8 @@ FrameSimilarity FrameSimilarity::compute(const Eigen::MatrixXd& features, int ma
 
     const int n = int(features.rows());
     FrameSimilarity result;
-    result.w = BandedMatrix(n, maxOffset);
+    // Every entry is written below: the distances (or w) above the diagonal, then the diagonal.
+    result.w = BandedMatrix(n, maxOffset, BandedMatrix::Fill::BandOnly);
     BandedMatrix& band = result.w;
     const int m = band.bandwidth();
     checkProgress(progress, 0.0);

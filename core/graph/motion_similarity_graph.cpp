@@ -60,7 +60,7 @@ BandedMatrix MotionSimilarityGraph::build(const FrameSimilarity& similarity, dou
         throw std::invalid_argument("MotionSimilarityGraph: frame similarity covers offsets up to "
                                     + std::to_string(similarity.maxOffset()) + " but sigma "
                                     + std::to_string(sigmaFrames) + " needs " + std::to_string(band));
-    BandedMatrix graph(n, band);
+    BandedMatrix graph(n, band, BandedMatrix::Fill::BandOnly); // weight() writes every entry
     weight(similarity.w, temporalWeights(sigmaFrames, band), graph);
     return graph;
 }

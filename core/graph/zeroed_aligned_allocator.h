@@ -23,14 +23,20 @@ public:
     static constexpr std::size_t kAlignment = 64;
 
     ZeroedAlignedAllocator() = default;
+    /// `zeroed` false: malloc instead of calloc, for a caller that writes every element
+    /// before reading it (calloc must clear a reused heap block, a pass over all of it).
+    explicit ZeroedAlignedAllocator(bool zeroed) noexcept : m_zeroed(zeroed) {}
     template <typename U>
-    ZeroedAlignedAllocator(const ZeroedAlignedAllocator<U>&) noexcept {}
+    ZeroedAlignedAllocator(const ZeroedAlignedAllocator<U>& other) noexcept : m_zeroed(other.zeroed()) {}
+
+    bool zeroed() const noexcept { return m_zeroed; }
 
     T* allocate(std::size_t count)
     {
         if (count > (SIZE_MAX - kAlignment - sizeof(void*)) / sizeof(T))
             throw std::bad_array_new_length();
-        void* raw = std::calloc(1, count * sizeof(T) + kAlignment + sizeof(void*));
+        const std::size_t bytes = count * sizeof(T) + kAlignment + sizeof(void*);
+        void* raw = m_zeroed ? std::calloc(1, bytes) : std::malloc(bytes);
         if (!raw)
             throw std::bad_alloc();
         // The raw pointer is kept just below the aligned block, for deallocate.
@@ -45,7 +51,7 @@ public:
             std::free(reinterpret_cast<void**>(p)[-1]);
     }
 
-    /// Value-initialisation (vector::resize) leaves calloc's zeros as they are.
+    /// Value-initialisation (vector::resize) leaves calloc's zeros (or malloc's bytes) as they are.
     template <typename U>
     void construct(U* p) noexcept
     {
@@ -57,8 +63,12 @@ public:
         ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
     }
 
+    // Any instance frees what any other allocated (both use free): they compare equal.
     template <typename U>
     bool operator==(const ZeroedAlignedAllocator<U>&) const noexcept { return true; }
+
+private:
+    bool m_zeroed = true;
 };
 
 } // namespace motioncuts

@@ -8,9 +8,6 @@
 #include <stdexcept>
 #include <string>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace motioncuts {
 
@@ -93,42 +90,23 @@ NullTables nullTables(const BandedMatrix& W)
     return t;
 }
 
-// Minimum over i < count of a[i] + b[i] (min a + b), or of a[i] (b null). Min is exact, so
-// the order of the reduction does not matter: the result is the one a scalar loop gives.
+// Minimum over i < count of a[i] + b[i], or of a[i]. Min is exact, so the order of the
+// reduction does not matter: the result is the one a scalar loop gives, at the SIMD width
+// the build targets.
 inline double minOfSum(const double* a, const double* b, int count)
 {
-    int i = 0;
-#if defined(__SSE2__)
-    __m128d m0 = _mm_set1_pd(kInf), m1 = m0;
-    for (; i + 4 <= count; i += 4) {
-        m0 = _mm_min_pd(m0, _mm_add_pd(_mm_loadu_pd(a + i), _mm_loadu_pd(b + i)));
-        m1 = _mm_min_pd(m1, _mm_add_pd(_mm_loadu_pd(a + i + 2), _mm_loadu_pd(b + i + 2)));
-    }
-    m0 = _mm_min_pd(m0, m1);
-    double m = std::min(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
-#else
     double m = kInf;
-#endif
-    for (; i < count; ++i)
+#pragma omp simd reduction(min : m)
+    for (int i = 0; i < count; ++i)
         m = std::min(m, a[i] + b[i]);
     return m;
 }
 
 inline double minOf(const double* a, int count)
 {
-    int i = 0;
-#if defined(__SSE2__)
-    __m128d m0 = _mm_set1_pd(kInf), m1 = m0;
-    for (; i + 4 <= count; i += 4) {
-        m0 = _mm_min_pd(m0, _mm_loadu_pd(a + i));
-        m1 = _mm_min_pd(m1, _mm_loadu_pd(a + i + 2));
-    }
-    m0 = _mm_min_pd(m0, m1);
-    double m = std::min(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
-#else
     double m = kInf;
-#endif
-    for (; i < count; ++i)
+#pragma omp simd reduction(min : m)
+    for (int i = 0; i < count; ++i)
         m = std::min(m, a[i]);
     return m;
 }
@@ -404,37 +382,17 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
         const int shortLo = std::max(sMin, e - b + 1);
         const double diagE = diagPrefix[std::size_t(e)];
         {
-            // Written so that it vectorises; the same operations as the scalar formulas.
+            // Vectorised at the build's SIMD width: the ternaries become masks and every start
+            // gets the same IEEE operations as a scalar loop gives it (2 x is exact, so contracting
+            // it into a fused multiply-add changes nothing).
             double* sc = shortCost.data();
             const double* Dp = D.data();
             const double* dp = diagPrefix.data();
-            int s = shortLo;
-#if defined(__SSE2__)
-            // Two starts at a time, the scalar loop's operations in the same order (IEEE
-            // arithmetic is the same in both); the ternaries become masks.
-            if constexpr (Obj == Objective::NormalizedCut || Obj == Objective::NullNormalizedCut) {
-                const __m128d vDe = _mm_set1_pd(De), vDiagE = _mm_set1_pd(diagE), zero = _mm_setzero_pd(),
-                              one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0);
-                const double D0e = Obj == Objective::NullNormalizedCut ? null.D0[std::size_t(e)] : 0.0;
-                const __m128d vD0e = _mm_set1_pd(D0e);
-                for (; s + 1 <= sMax; s += 2) {
-                    const __m128d vol = _mm_sub_pd(vDe, _mm_loadu_pd(Dp + s));
-                    const __m128d diag = _mm_sub_pd(vDiagE, _mm_loadu_pd(dp + s));
-                    const __m128d within = _mm_add_pd(_mm_mul_pd(two, _mm_loadu_pd(x + s)), diag);
-                    const __m128d num = _mm_max_pd(_mm_sub_pd(vol, within), zero); // excess > 0 ? excess : 0
-                    __m128d den = vol;
-                    if constexpr (Obj == Objective::NullNormalizedCut) {
-                        const __m128d assocPair = _mm_loadu_pd(null.assoc0.data() + (e - s - 1)); // [e-s-1], [e-s]
-                        den = _mm_sub_pd(_mm_sub_pd(vD0e, _mm_loadu_pd(null.D0.data() + s)),
-                                         _mm_shuffle_pd(assocPair, assocPair, 1));
-                    }
-                    const __m128d positive = _mm_cmpgt_pd(den, zero);
-                    const __m128d safe = _mm_or_pd(_mm_and_pd(positive, den), _mm_andnot_pd(positive, one));
-                    _mm_storeu_pd(sc + s, _mm_and_pd(positive, _mm_div_pd(num, safe)));
-                }
-            }
-#endif
-            for (; s <= sMax; ++s) {
+            const double* D0 = null.D0.data();
+            const double* assoc0 = null.assoc0.data();
+            const double D0e = Obj == Objective::NullNormalizedCut || Obj == Objective::ExcessCut ? D0[e] : 0.0;
+#pragma omp simd
+            for (int s = shortLo; s <= sMax; ++s) {
                 const double vol = De - Dp[s];
                 const double diag = diagE - dp[s];
                 const double within = 2.0 * x[s] + diag;
@@ -445,13 +403,13 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
                     const double q = num / (vol > 0.0 ? vol : 1.0);
                     c = vol > 0.0 ? q : 0.0;
                 } else if constexpr (Obj == Objective::NullNormalizedCut) {
-                    const double cut0 = null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)];
+                    const double cut0 = D0e - D0[s] - assoc0[e - s];
                     const double excess = vol - within;
                     const double num = 0.0 < excess ? excess : 0.0;
                     const double q = num / (cut0 > 0.0 ? cut0 : 1.0);
                     c = cut0 > 0.0 ? q : 0.0;
                 } else if constexpr (Obj == Objective::ExcessCut) {
-                    c = (vol - within) - (null.D0[std::size_t(e)] - null.D0[std::size_t(s)] - null.assoc0[std::size_t(e - s)]);
+                    c = (vol - within) - (D0e - D0[s] - assoc0[e - s]);
                 } else {
                     c = diag - within / double(e - s);
                 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// BandedMatrix storage: zero on construction even where the allocator reuses freed memory,
+// BandedMatrix storage: zero on construction even where the allocator reuses freed memory
+// (and, filled band only, zero past the last column),
 // 64-byte aligned (reproducible SIMD peeling), copies are deep.
 #include "core/graph/banded_matrix.h"
 
@@ -28,6 +29,29 @@ TEST(BandedMatrix, StartsAtZeroEvenInReusedMemory)
                 for (int o = 0; o <= band; ++o)
                     sum += fresh.upperRow(i)[o];
             EXPECT_EQ(sum, 0.0) << n << " x " << band << ", round " << round;
+        }
+    }
+}
+
+TEST(BandedMatrix, BandOnlyKeepsTheSlotsPastTheLastColumnZeroInReusedMemory)
+{
+    // BandOnly skips the zero fill of the band (its caller writes it), never that of the
+    // slots past column N - 1, which readers rely on.
+    for (int round = 0; round < 4; ++round) {
+        for (const auto& [n, band] : {std::pair{100, 20}, std::pair{3000, 1200}, std::pair{50, 80}}) {
+            {
+                BandedMatrix dirty(n, band);
+                for (int i = 0; i < n; ++i)
+                    for (int o = 0; o <= dirty.bandwidth(); ++o)
+                        dirty.upperRow(i)[o] = 7.5f;
+            }
+            const BandedMatrix fresh(n, band, BandedMatrix::Fill::BandOnly);
+            int nonZeroPastTheEnd = 0;
+            for (int i = 0; i < n; ++i)
+                for (int o = n - i; o <= fresh.bandwidth(); ++o)
+                    nonZeroPastTheEnd += fresh.upperRow(i)[o] != 0.0f;
+            EXPECT_EQ(nonZeroPastTheEnd, 0) << n << " x " << band << ", round " << round;
+            EXPECT_EQ(reinterpret_cast<std::uintptr_t>(fresh.upperRow(0)) % 64, 0u);
         }
     }
 }
