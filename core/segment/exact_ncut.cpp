@@ -8,6 +8,9 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace motioncuts {
 
@@ -90,23 +93,45 @@ NullTables nullTables(const BandedMatrix& W)
     return t;
 }
 
-// Minimum over i < count of a[i] + b[i], or of a[i]. Min is exact, so the order of the
-// reduction does not matter: the result is the one a scalar loop gives, at the SIMD width
-// the build targets.
+// Minimum over i < count of a[i] + b[i] (min a + b), or of a[i] (b null). Min is exact, so
+// the order of the reduction does not matter: the result is the one a scalar loop gives.
+// Two SSE2 accumulators, not an `omp simd` reduction: the blocks are at most 64 long, and with
+// AVX-512 the wide reduction's set-up and horizontal step made the DP at 1,145 frames 2.15 ms
+// instead of 1.8.
 inline double minOfSum(const double* a, const double* b, int count)
 {
+    int i = 0;
+#if defined(__SSE2__)
+    __m128d m0 = _mm_set1_pd(kInf), m1 = m0;
+    for (; i + 4 <= count; i += 4) {
+        m0 = _mm_min_pd(m0, _mm_add_pd(_mm_loadu_pd(a + i), _mm_loadu_pd(b + i)));
+        m1 = _mm_min_pd(m1, _mm_add_pd(_mm_loadu_pd(a + i + 2), _mm_loadu_pd(b + i + 2)));
+    }
+    m0 = _mm_min_pd(m0, m1);
+    double m = std::min(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
+#else
     double m = kInf;
-#pragma omp simd reduction(min : m)
-    for (int i = 0; i < count; ++i)
+#endif
+    for (; i < count; ++i)
         m = std::min(m, a[i] + b[i]);
     return m;
 }
 
 inline double minOf(const double* a, int count)
 {
+    int i = 0;
+#if defined(__SSE2__)
+    __m128d m0 = _mm_set1_pd(kInf), m1 = m0;
+    for (; i + 4 <= count; i += 4) {
+        m0 = _mm_min_pd(m0, _mm_loadu_pd(a + i));
+        m1 = _mm_min_pd(m1, _mm_loadu_pd(a + i + 2));
+    }
+    m0 = _mm_min_pd(m0, m1);
+    double m = std::min(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
+#else
     double m = kInf;
-#pragma omp simd reduction(min : m)
-    for (int i = 0; i < count; ++i)
+#endif
+    for (; i < count; ++i)
         m = std::min(m, a[i]);
     return m;
 }
