@@ -508,7 +508,9 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
                     if (bound > std::min(best, hintValue))
                         continue;
                     const double m = minOfSum(prev + bs, sc + bs, be - bs + 1);
-                    if (m < best) {
+                    // A block whose minimum exceeds the hint's value cannot hold the answer:
+                    // no need to find where in it the minimum is.
+                    if (m < best && m <= hintValue) {
                         for (int s = bs; s <= be; ++s)
                             if (prev[s] + sc[s] == m) { best = m; bestS = s; break; }
                     }
