@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <random>
+#include <vector>
 #include <stdexcept>
 
 namespace motioncuts {
@@ -54,6 +57,32 @@ TEST(BandedMatrix, BandOnlyKeepsTheSlotsPastTheLastColumnZeroInReusedMemory)
             EXPECT_EQ(reinterpret_cast<std::uintptr_t>(fresh.upperRow(0)) % 64, 0u);
         }
     }
+}
+
+TEST(BandedMatrix, MultiplyGivesTheDenseProductForEveryShapeOfBand)
+{
+    // Two rows at a time with a one-row tail: odd and even sizes, empty, partial and full bands.
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> value(0.0f, 1.0f);
+    for (int n : {1, 2, 3, 7, 64, 65, 200})
+        for (int band : {0, 1, 2, 5, n - 1, n + 3}) {
+            if (band < 0)
+                continue;
+            BandedMatrix m(n, band);
+            for (int i = 0; i < n; ++i)
+                for (int o = 0; o <= std::min(m.bandwidth(), n - 1 - i); ++o)
+                    m.upperRow(i)[o] = value(random);
+            std::vector<double> x(std::size_t(n), 0.0), y(std::size_t(n), -1.0);
+            for (double& v : x)
+                v = double(value(random)) - 0.5;
+            m.multiply(x.data(), y.data());
+            for (int i = 0; i < n; ++i) {
+                double expected = 0.0;
+                for (int j = 0; j < n; ++j)
+                    expected += double(m(i, j)) * x[std::size_t(j)];
+                EXPECT_NEAR(y[std::size_t(i)], expected, 1e-12 * n) << "n " << n << ", band " << band << ", row " << i;
+            }
+        }
 }
 
 TEST(BandedMatrix, RowsAreAlignedToTheWidestSimdPacket)
