@@ -9,8 +9,9 @@
 namespace motioncuts {
 
 /// Allocator for big numeric arrays of trivial T: memory comes from calloc (already zero, so
-/// fresh pages are zeroed by the kernel when first touched, not written twice), aligned to 64
-/// bytes (a cache line, the widest SIMD packet), and default construction writes nothing.
+/// fresh pages are zeroed by the kernel when first touched, not written twice), or from malloc
+/// for a caller that writes every element first, aligned to 64 bytes (a cache line, the widest
+/// SIMD packet), and default construction writes nothing.
 ///
 /// Why: W at 120 fps is 84 MB. Zero-filling it on allocation touched every page up front and
 /// streamed 84 MB through the cache before the values were written (86_01, sigma change at 120
