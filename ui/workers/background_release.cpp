@@ -7,9 +7,10 @@ namespace motioncuts {
 
 void releaseInBackground(std::shared_ptr<const void> owned)
 {
-    if (!owned)
+    QThreadPool* pool = QThreadPool::globalInstance();
+    if (!owned || !pool) // no pool once static destruction has begun: free it here
         return;
-    QThreadPool::globalInstance()->start([owned = std::move(owned)]() mutable { owned.reset(); });
+    pool->start([owned = std::move(owned)]() mutable { owned.reset(); });
 }
 
 } // namespace motioncuts
