@@ -276,8 +276,10 @@ std::vector<Row> tableRows(const EvaluateSplicesOptions& options)
                                     return Outcome{cuts, {}, k};
                                 }});
         }
-        for (const auto& [name, suggestion] : autos)
-            rows.push_back({prefix + ", " + name, true, [p, suggestion](SegmentationEngine& engine, const Clip&, int) {
+        // Not a structured binding: clang before 16 cannot capture one in a lambda.
+        for (const auto& autoRow : autos)
+            rows.push_back({prefix + ", " + autoRow.first, true,
+                            [p, suggestion = autoRow.second](SegmentationEngine& engine, const Clip&, int) {
                                 SegmentationParams q = p;
                                 q.autoSigma = q.autoK = true;
                                 const ParameterSuggestion chosenParams = suggestParameters(engine, q, {}, suggestion);
