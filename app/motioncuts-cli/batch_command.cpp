@@ -89,6 +89,9 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
         progress.message(line, err);
         progress.update(double(count) / double(mine.size()));
     };
+    auto secondsSince = [](std::chrono::steady_clock::time_point since) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+    };
     // The result files are written, flushed and renamed here, in the background, while the
     // workers go on to their next clips.
     SerialTaskQueue writes;
@@ -100,9 +103,6 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
         o.clip = relative.generic_string();
         o.detail = result.string();
         const auto t0 = std::chrono::steady_clock::now();
-        auto seconds = [](auto since) {
-            return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-        };
         try {
             if (fs::exists(result)) {
                 o.status = "skipped";
@@ -111,8 +111,8 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
                 SegmentationEngine engine(clip, SegmentationEngine::Caching::OneShot);
                 const SegmentationResult r = engine.run(params);
                 const Motion& m = clip->motion;
-                o.seconds = seconds(t0);
-                writes.post([&o, &finished, seconds, result, frames = m.frameCount(), count = r.segmentCount(),
+                o.seconds = secondsSince(t0);
+                writes.post([&o, &finished, &secondsSince, result, frames = m.frameCount(), count = r.segmentCount(),
                              segments = toCutSegments(r, m.firstFrame, m.frameNumber(m.frameCount() - 1)),
                              description = describeResult(r, mine[i].string(), m.fps)] {
                     const auto w0 = std::chrono::steady_clock::now();
@@ -126,7 +126,7 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
                         o.status = "error";
                         o.detail = e.what();
                     }
-                    o.seconds += seconds(w0);
+                    o.seconds += secondsSince(w0);
                     finished(o);
                 });
                 return;
@@ -135,7 +135,7 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err)
             o.status = "error";
             o.detail = e.what();
         }
-        o.seconds = seconds(t0);
+        o.seconds = secondsSince(t0);
         finished(o);
     });
     writes.drain();

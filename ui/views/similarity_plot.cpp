@@ -508,30 +508,22 @@ void SimilarityPlot::paintEvent(QPaintEvent*)
             // and drawn in one blit. Filled as polygons it took ~30 ms at whole-hour zoom: the
             // antialiasing rasteriser crosses the jagged envelope on every scan line, and Qt
             // hands each big fill to its thread pool (a futex wake-up per part).
-            std::vector<int> columnSegment;
-            std::vector<QRgb> segmentColour;
-            if (m_hasOverlay) {
-                for (int s = 0; s < m_overlay.segmentCount(); ++s) {
-                    QColor c = SegmentPalette::colour(m_overlay.labelOf(s));
-                    c.setAlpha(s == m_overlay.selectedSegment ? 230 : 170);
-                    segmentColour.push_back(c.rgba());
-                }
-            } else {
-                segmentColour.push_back(QColor(0xB0, 0xC4, 0xDE, 140).rgba());
-            }
             const QRect area = plot.toAlignedRect();
-            columnSegment.assign(std::size_t(std::max(area.width(), 0)), -1);
-            if (m_hasOverlay) {
-                for (int s = 0; s < m_overlay.segmentCount(); ++s) {
-                    double x0, x1;
-                    segmentX(s, x0, x1);
-                    // A column belongs to the segment its centre is in.
-                    const int first = std::max(0, int(std::ceil(x0 - 0.5)) - area.left());
-                    for (int c = first; c < area.width() && area.left() + c + 0.5 < x1; ++c)
-                        columnSegment[std::size_t(c)] = s;
-                }
-            } else {
-                std::fill(columnSegment.begin(), columnSegment.end(), 0);
+            // Without an overlay every column is "segment" 0, in the plain fill colour.
+            std::vector<int> columnSegment(std::size_t(std::max(area.width(), 0)), m_hasOverlay ? -1 : 0);
+            std::vector<QRgb> segmentColour;
+            if (!m_hasOverlay)
+                segmentColour.push_back(QColor(0xB0, 0xC4, 0xDE, 140).rgba());
+            for (int s = 0; m_hasOverlay && s < m_overlay.segmentCount(); ++s) {
+                QColor colour = SegmentPalette::colour(m_overlay.labelOf(s));
+                colour.setAlpha(s == m_overlay.selectedSegment ? 230 : 170);
+                segmentColour.push_back(colour.rgba());
+                double x0, x1;
+                segmentX(s, x0, x1);
+                // A column belongs to the segment its centre is in.
+                const int first = std::max(0, int(std::ceil(x0 - 0.5)) - area.left());
+                for (int c = first; c < area.width() && area.left() + c + 0.5 < x1; ++c)
+                    columnSegment[std::size_t(c)] = s;
             }
             p.drawImage(area.topLeft(), denseAreaImage(area, bottom, line, columnSegment, segmentColour));
         } else if (m_hasOverlay) {
