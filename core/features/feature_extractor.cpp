@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "core/features/feature_extractor.h"
 
+#include "core/features/principal_axes.h"
 #include "core/features/quaternion_features.h"
+#include "core/features/windowed_rows.h"
 #include "core/skeleton/forward_kinematics.h"
 
-#include <Eigen/Eigenvalues>
-#include <Spectra/MatOp/DenseSymMatProd.h>
-#include <Spectra/SymEigsSolver.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -229,113 +229,24 @@ FeatureMatrix jointAngles(const Clip& clip, const std::vector<int>& rows, double
     return out;
 }
 
-/// Mean and standard deviation of every column over a centred window (clipped at the ends),
-/// from prefix sums: O(n * d) whatever the window. Column by column: the matrices are
-/// column-major, and one column's prefix sums fit in cache. Means in the left half of the
-/// result, spreads in the right, each half normalised as one block.
-FeatureMatrix windowed(const FeatureMatrix& base, double fps, double windowSeconds)
+/// "pc1".."pcK": the names of projected columns.
+std::vector<std::string> componentNames(Eigen::Index count)
 {
-    const Eigen::Index n = base.values.rows(), d = base.values.cols();
-    const int half = std::max(1, int(std::lround(0.5 * windowSeconds * fps)));
-    FeatureMatrix out;
-    out.values.resize(n, 2 * d);
-    std::vector<double> sum(std::size_t(n) + 1, 0.0), sumSq(std::size_t(n) + 1, 0.0);
-    for (Eigen::Index c = 0; c < d; ++c) {
-        const double* x = base.values.col(c).data();
-        for (Eigen::Index i = 0; i < n; ++i) {
-            sum[std::size_t(i) + 1] = sum[std::size_t(i)] + x[i];
-            sumSq[std::size_t(i) + 1] = sumSq[std::size_t(i)] + x[i] * x[i];
-        }
-        double* m = out.values.col(c).data();
-        double* sd = out.values.col(d + c).data();
-        const auto clipped = [&](Eigen::Index i) {
-            const std::size_t a = std::size_t(std::max<Eigen::Index>(0, i - half));
-            const std::size_t b = std::size_t(std::min<Eigen::Index>(n, i + half + 1));
-            const double count = double(b - a);
-            const double mi = (sum[b] - sum[a]) / count;
-            const double m2 = (sumSq[b] - sumSq[a]) / count;
-            m[i] = mi;
-            sd[i] = std::sqrt(std::max(m2 - mi * mi, 0.0));
-        };
-        // Frames whose window is whole, [half, n - half), as array expressions: vectorised, with
-        // the same IEEE divisions and square roots as `clipped` (whose std::sqrt, errno-setting,
-        // GCC does not vectorise: this loop was ~0.75 ms of the 30 fps `segment` process). The
-        // clipped ends one by one.
-        const Eigen::Index first = std::min<Eigen::Index>(half, n), end = std::max(first, n - half);
-        for (Eigen::Index i = 0; i < first; ++i)
-            clipped(i);
-        if (end > first) {
-            const Eigen::Index len = end - first;
-            using Segment = Eigen::Map<const Eigen::ArrayXd>;
-            const double count = double(2 * half + 1);
-            Eigen::Map<Eigen::ArrayXd> mi(m + first, len);
-            mi = (Segment(sum.data() + first + half + 1, len) - Segment(sum.data() + first - half, len)) / count;
-            const auto m2 = (Segment(sumSq.data() + first + half + 1, len) - Segment(sumSq.data() + first - half, len)) / count;
-            Eigen::Map<Eigen::ArrayXd>(sd + first, len) = (m2 - mi * mi).max(0.0).sqrt();
-        }
-        for (Eigen::Index i = end; i < n; ++i)
-            clipped(i);
-    }
-    out.names.reserve(std::size_t(2 * d));
-    for (const std::string& name : base.names)
-        out.names.push_back("mean " + name);
-    for (const std::string& name : base.names)
-        out.names.push_back("std " + name);
-    std::vector<char> constant(std::size_t(2 * d), 0);
-    normaliseBlock(out.values, 0, d, constant);
-    normaliseBlock(out.values, d, d, constant);
-    dropConstantColumns(out, constant);
-    return out;
+    std::vector<std::string> names;
+    for (Eigen::Index k = 0; k < count; ++k)
+        names.push_back("pc" + std::to_string(k + 1));
+    return names;
 }
 
-constexpr float kLanczosTolerance = 1e-5f;
-
-/// The `count` largest eigenpairs of a symmetric matrix, largest first.
-struct LeadingEigenpairs {
-    Eigen::VectorXd values;
-    Eigen::MatrixXd vectors; ///< d x count, orthonormal columns
-};
-
-/// Only the lower triangle of `symmetric` is read. When few axes of many are wanted, Lanczos
-/// (Spectra) needs about 2 * count products with the matrix instead of a full dense
-/// decomposition: on 86_01's 400 windowed columns and 48 axes, ~3 ms instead of ~70 ms. It runs
-/// in float (the covariance is a sum of float products anyway): half the memory traffic per
-/// product, 3.2 -> 1.8 ms there, and its subspace is within ~4e-5 of the double one (the bound
-/// is derived in feature_extractor_test.cpp), so the number of axes chosen for an energy
-/// fraction and the cuts are the same. The dense solver remains for small matrices and as a
-/// fallback. Each axis is signed so that its largest-magnitude entry is positive (deterministic
-/// output whichever solver ran; distances between frames do not depend on the signs).
-LeadingEigenpairs leadingEigenpairs(const Eigen::MatrixXd& symmetric, int count)
+/// Projects `rows` on their principal axes into `features`; false when there is nothing to reduce.
+bool projectInto(FeatureMatrix& features, CentredRows& rows, double energy, int maxDimension)
 {
-    const int d = int(symmetric.cols());
-    LeadingEigenpairs out;
-    const int ncv = std::min(d, std::max(2 * count + 1, count + 20));
-    bool solved = false;
-    if (d >= 128 && ncv < d) {
-        const Eigen::MatrixXf single = symmetric.cast<float>();
-        Spectra::DenseSymMatProd<float, Eigen::Lower> op(single);
-        Spectra::SymEigsSolver<Spectra::DenseSymMatProd<float, Eigen::Lower>> lanczos(op, count, ncv);
-        lanczos.init(); // Spectra's fixed-seed start vector: deterministic
-        // Converged when each residual is below 1e-5 |lambda|: float can resolve that.
-        lanczos.compute(Spectra::SortRule::LargestAlge, 1000, kLanczosTolerance);
-        if (lanczos.info() == Spectra::CompInfo::Successful) {
-            out.values = lanczos.eigenvalues().cast<double>();
-            out.vectors = lanczos.eigenvectors().cast<double>();
-            solved = true;
-        }
-    }
-    if (!solved) {
-        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense(symmetric); // reads the lower triangle
-        out.values = dense.eigenvalues().reverse().head(count);
-        out.vectors = dense.eigenvectors().rowwise().reverse().leftCols(count);
-    }
-    for (int k = 0; k < out.vectors.cols(); ++k) {
-        Eigen::Index at = 0;
-        out.vectors.col(k).cwiseAbs().maxCoeff(&at);
-        if (out.vectors(at, k) < 0.0)
-            out.vectors.col(k) = -out.vectors.col(k);
-    }
-    return out;
+    std::optional<Eigen::MatrixXd> projected = projectOnPrincipalAxes(rows, energy, maxDimension);
+    if (!projected)
+        return false;
+    features.values = std::move(*projected);
+    features.names = componentNames(features.values.cols());
+    return true;
 }
 
 } // namespace
@@ -387,45 +298,8 @@ void FeatureExtractor::standardiseColumns(FeatureMatrix& features, double epsilo
 
 void FeatureExtractor::reduceDimension(FeatureMatrix& features, double energy, int maxDimension)
 {
-    Eigen::MatrixXd& x = features.values;
-    if (x.rows() < 2 || x.cols() <= 1 || !(energy > 0.0))
-        return;
-    const Eigen::RowVectorXd mean = x.colwise().mean();
-    // Centred once, in float: the covariance and the projection both read it.
-    const Eigen::MatrixXf centred = (x.rowwise() - mean).cast<float>();
-    // Covariance is d x d (d <= a few hundred), cheaper than an SVD of the n x d data. It is the
-    // sum of float rank updates over blocks of kBlock rows, each added into a double total:
-    // float doubles the SIMD width (the whole `segment` process on 86_01: 160 -> 145 ms at
-    // 120 fps, 36 -> 31.5 ms at 30 fps), and the blocking keeps float sums to kBlock terms:
-    // ||E||_2 <= (gamma_kBlock + 3u) trace(C), u = 2^-24 (derived in feature_extractor_test.cpp;
-    // typically ~1e-6 relative). The axes and energy fractions barely move: the chosen dimension
-    // and the cuts are unchanged on 86_01/86_09 at 30 and 120 fps and on the demo.
-    const Eigen::Index d = x.cols();
-    constexpr Eigen::Index kBlock = 256;
-    Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
-    Eigen::MatrixXf blockCovariance(d, d);
-    for (Eigen::Index r0 = 0; r0 < x.rows(); r0 += kBlock) {
-        const Eigen::Index rows = std::min(kBlock, x.rows() - r0);
-        blockCovariance.setZero();
-        blockCovariance.selfadjointView<Eigen::Lower>().rankUpdate(centred.middleRows(r0, rows).transpose());
-        covariance.triangularView<Eigen::Lower>() += blockCovariance.cast<double>();
-    }
-    covariance.triangularView<Eigen::Lower>() *= 1.0 / double(x.rows() - 1);
-    // The energy is the trace (the sum of all eigenvalues), so only the leading axes are needed.
-    const double total = covariance.trace();
-    if (!(total > 0.0))
-        return;
-    const LeadingEigenpairs eig = leadingEigenpairs(covariance, std::max(1, std::min<int>(maxDimension, int(x.cols()))));
-    int keep = 0;
-    double acc = 0.0;
-    while (keep < int(eig.values.size()) && acc < energy * total)
-        acc += std::max(eig.values[keep++], 0.0);
-    keep = std::max(keep, 1);
-    // The projection in float too: its relative error (~d u) is far below w's float storage.
-    x = (centred * eig.vectors.leftCols(keep).cast<float>()).cast<double>();
-    features.names.clear();
-    for (int k = 0; k < keep; ++k)
-        features.names.push_back("pc" + std::to_string(k + 1));
+    MatrixCentredRows rows(features.values);
+    projectInto(features, rows, energy, maxDimension);
 }
 
 FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const FeatureOptions& options,
@@ -444,6 +318,7 @@ FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const 
     // The effective rate: a working rate above the source rate is clamped to it.
     const double fps = motion.fps / std::max(1.0, motion.fps / options.workingFps);
     FeatureMatrix features;
+    bool reduced = false; // the windowed set is projected as it is made
     switch (set) {
     case FeatureSet::RootDistances:
         features = rootDistances(clip, rows, progress);
@@ -453,9 +328,19 @@ FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const 
     case FeatureSet::JointAngles:
         features = jointAngles(clip, rows, fps, progress);
         break;
-    case FeatureSet::Windowed:
-        features = windowed(jointAngles(clip, rows, fps, progress), fps, options.windowSeconds);
+    case FeatureSet::Windowed: {
+        const FeatureMatrix base = jointAngles(clip, rows, fps, progress);
+        WindowedRows windowed(base.values, base.names, fps, options.windowSeconds);
+        checkCancelled(progress, 0.9);
+        reduced = options.reducedEnergy > 0.0
+                  && projectInto(features, windowed, options.reducedEnergy, options.maxReducedDimension);
+        if (!reduced) {
+            features.values = windowed.materialise();
+            features.names = windowed.names();
+        }
+        reduced = true;
         break;
+    }
     case FeatureSet::Quaternions:
         features = quaternionFeatures(clip, options.workingFps);
         if (options.standardise)
@@ -463,7 +348,7 @@ FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const 
         break;
     }
     checkCancelled(progress, 0.9);
-    if (options.reducedEnergy > 0.0)
+    if (options.reducedEnergy > 0.0 && !reduced)
         reduceDimension(features, options.reducedEnergy, options.maxReducedDimension);
     features.fps = fps;
     features.sourceRows = rows;

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+
+namespace motioncuts {
+
+/// The rows of an n x d feature matrix, centred on its column means and rounded to float (what
+/// the covariance and the projection read), handed out a block at a time. The matrix itself
+/// need not exist: windowed features are made block by block (see WindowedRows).
+class CentredRows {
+public:
+    virtual ~CentredRows() = default;
+    virtual Eigen::Index rows() const = 0;
+    virtual Eigen::Index cols() const = 0;
+    /// Rows [first, first + block.rows()) into `block` (already sized block.rows() x cols()).
+    /// Each pass asks for consecutive blocks from row 0; there may be several passes.
+    virtual void fill(Eigen::Index first, Eigen::MatrixXf& block) = 0;
+};
+
+/// An existing matrix as CentredRows.
+class MatrixCentredRows final : public CentredRows {
+public:
+    explicit MatrixCentredRows(const Eigen::MatrixXd& values);
+    Eigen::Index rows() const override { return m_values.rows(); }
+    Eigen::Index cols() const override { return m_values.cols(); }
+    void fill(Eigen::Index first, Eigen::MatrixXf& block) override;
+
+private:
+    const Eigen::MatrixXd& m_values;
+    Eigen::RowVectorXd m_mean;
+};
+
+/// The rows projected on their leading principal axes, as many as keep `energy` of the total
+/// variance and at most `maxDimension` (n x that, double). nullopt when there is nothing to
+/// reduce: fewer than two rows, at most one column, energy <= 0 or no variance.
+///
+/// Reads the rows twice (covariance, then projection) in blocks of kBlockRows: memory is the
+/// d x d covariance and one block, not a centred copy of the n x d matrix.
+std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& rows, double energy, int maxDimension);
+
+/// Rows per block of projectOnPrincipalAxes. Also the length of its float sums (see the bound
+/// derived in feature_extractor_test.cpp), so it is fixed, not tuned per machine.
+inline constexpr Eigen::Index kBlockRows = 256;
+
+} // namespace motioncuts
