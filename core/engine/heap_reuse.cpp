@@ -17,4 +17,11 @@ void reuseFreedHeapMemory()
 #endif
 }
 
+void returnFreedHeapMemory()
+{
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
+}
+
 } // namespace motioncuts

@@ -18,4 +18,12 @@ namespace motioncuts {
 /// glibc.
 void reuseFreedHeapMemory();
 
+/// Hands the heap's free pages back to the system (glibc's malloc_trim; a no-op without glibc).
+/// For a run that builds W in w's place (one-shot or a long clip), before w is allocated: the
+/// file's text and the feature stage's temporaries leave holes in the heap that W, one block
+/// (0.6 GB at an hour of capture), does not fit in, and a heap kept for reuse or for huge pages
+/// is not trimmed, so the holes would stay resident beside W: at the hour 1.1 GB of peak
+/// memory with `--no-refine` instead of 0.86 GB.
+void returnFreedHeapMemory();
+
 } // namespace motioncuts

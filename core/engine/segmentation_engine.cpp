@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "core/engine/segmentation_engine.h"
 
+#include "core/engine/heap_reuse.h"
 #include "core/engine/memory_estimate.h"
 #include "core/engine/parameter_suggestion.h"
 #include "core/features/feature_extractor.h"
 #include "core/graph/frame_similarity.h"
 #include "core/graph/motion_similarity_graph.h"
 #include "core/segment/behaviour_labels.h"
+#include "core/segment/cut_window_ncut.h"
 #include "core/segment/exact_ncut.h"
 #include "core/segment/gmm_segmenter.h"
 #include "core/segment/ncut_value.h"
@@ -36,7 +38,6 @@ constexpr double kTemporalTolerance = kGraphTemporalTolerance;
 /// joint rotations (per-frame joint angles with velocities placed cuts worse). Each cut may
 /// move by one feature window. See SegmentationParams::refineCuts for what it costs and buys.
 constexpr FeatureSet kRefinementFeatures = FeatureSet::Quaternions;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Identifies a feature matrix: the set, the working rate, the summary window and whether
 /// it is projected onto its leading principal axes.
@@ -149,18 +150,26 @@ void setSingleSegment(SegmentationResult& result)
     result.ncutValue = 0.0;
 }
 
-/// The exact K-segment Ncut optimum on `fineW` with every cut within `radius` working frames
-/// of `cuts`; `cuts` unchanged when that restricted problem has no feasible answer.
-std::vector<int> refineCuts(const BandedMatrix& fineW, const std::vector<int>& cuts, int radius, int minSegmentFrames,
+/// Where refineCuts may move each cut: within `radius` working frames, inside (0, n).
+std::vector<std::pair<int, int>> cutWindowsAround(const std::vector<int>& cuts, int radius, int n)
+{
+    std::vector<std::pair<int, int>> windows;
+    for (int cut : cuts)
+        windows.emplace_back(std::max(1, cut - radius), std::min(n - 1, cut + radius));
+    return windows;
+}
+
+/// The exact K-segment Ncut optimum on `fineW` with every cut in its window; `cuts` unchanged
+/// when that restricted problem has no feasible answer.
+std::vector<int> refineCuts(const BandedMatrix& fineW, const std::vector<int>& cuts,
+                            const std::vector<std::pair<int, int>>& windows, int minSegmentFrames,
                             const ProgressCallback& progress)
 {
     if (cuts.empty())
         return cuts;
-    const int n = fineW.size();
     ExactNcutParams p;
     p.minSegmentFrames = minSegmentFrames;
-    for (int cut : cuts)
-        p.cutWindows.emplace_back(std::max(1, cut - radius), std::min(n - 1, cut + radius));
+    p.cutWindows = windows;
     const Segmentation refined = ExactNcut::segment(fineW, int(cuts.size()) + 1, p, progress);
     if (refined.status == SegmentationStatus::Cancelled)
         throw OperationCancelled{};
@@ -172,28 +181,34 @@ std::vector<int> refineCuts(const BandedMatrix& fineW, const std::vector<int>& c
 /// Behaviour labels of the segments between `cuts`, one per segment.
 using LabelsOf = std::function<std::vector<int>(const std::vector<int>& cuts)>;
 
-/// Runs result.params.method on the features / W (then refines the cuts on `fineW` if given)
-/// and maps the cuts to source frame numbers.
-void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatrix& features, const BandedMatrix& W,
-                 const BandedMatrix* fineW, int minSegmentFrames, const LabelsOf& labelsOf,
-                 const ProgressCallback& progress)
+/// The refinement's graph, built when the first solve's cuts are known.
+using FineGraph = std::function<std::shared_ptr<const BandedMatrix>(const ProgressCallback&)>;
+
+/// Runs result.params.method on the features / W (then refines the cuts on the graph
+/// `fineGraph` builds, if given) and maps the cuts to source frame numbers. `releaseW`: this is
+/// the last owner of W (a one-shot engine); it is freed before the refinement's graph is
+/// built, keeping what the Ncut of the refined cuts on W needs (CutWindowNcut).
+void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatrix& features,
+                 std::shared_ptr<const BandedMatrix> W, const FineGraph& fineGraph, bool releaseW,
+                 int minSegmentFrames, const LabelsOf& labelsOf, const ProgressCallback& progress)
 {
     const SegmentationParams& params = result.params;
-    // With a refinement the first solve reports up to 0.6, the refinement the rest.
-    const bool refining = fineW && isNcutMethod(params.method);
-    const ProgressCallback solverProgress = refining ? subRange(progress, 0.0, 0.6) : progress;
+    // With a refinement the first solve reports up to 0.3, the refinement's graph to 0.6, its
+    // solve the rest.
+    const bool refining = fineGraph && isNcutMethod(params.method);
+    const ProgressCallback solverProgress = refining ? subRange(progress, 0.0, 0.3) : progress;
     Segmentation segmentation;
     switch (params.method) {
     case Method::Exact: {
         ExactNcutParams p;
         p.minSegmentFrames = minSegmentFrames;
-        segmentation = ExactNcut::segment(W, params.k, p, solverProgress);
+        segmentation = ExactNcut::segment(*W, params.k, p, solverProgress);
         break;
     }
     case Method::Spectral: {
         SpectralNcutParams p;
         p.minSegmentFrames = minSegmentFrames;
-        segmentation = SpectralNcut::segment(W, params.k, p, solverProgress);
+        segmentation = SpectralNcut::segment(*W, params.k, p, solverProgress);
         break;
     }
     case Method::Pca:
@@ -223,16 +238,24 @@ void segmentWith(SegmentationResult& result, const Clip& clip, const FeatureMatr
 
     if (refining) {
         const int radius = std::max(1, int(std::lround(params.featureWindowSeconds * features.fps)));
-        segmentation.cuts = refineCuts(*fineW, segmentation.cuts, radius, minSegmentFrames, subRange(progress, 0.6, 1.0));
-        segmentation.ncutValue = kNaN; // of the refined cuts on W, below
+        const auto windows = cutWindowsAround(segmentation.cuts, radius, n);
+        std::optional<CutWindowNcut> ncutOnW;
+        if (releaseW) {
+            ncutOnW.emplace(*W, windows);
+            W.reset();
+        }
+        segmentation.cuts = refineCuts(*fineGraph(subRange(progress, 0.3, 0.6)), segmentation.cuts, windows,
+                                       minSegmentFrames, subRange(progress, 0.6, 1.0));
+        // Of the refined cuts on W: the same bits either way.
+        segmentation.ncutValue = ncutOnW ? (*ncutOnW)(segmentation.cuts) : contiguousNcutValue(*W, segmentation.cuts);
     }
     if (isNcutMethod(params.method)) {
         // The solvers number the segments (or, spectral, their embedding's clusters); a label
         // should instead name a behaviour wherever it recurs.
         segmentation.labels = labelsOf(segmentation.cuts);
     }
-    if (!std::isfinite(segmentation.ncutValue))
-        segmentation.ncutValue = contiguousNcutValue(W, segmentation.cuts);
+    if (!refining && !std::isfinite(segmentation.ncutValue))
+        segmentation.ncutValue = contiguousNcutValue(*W, segmentation.cuts);
     result.status = segmentation.status;
     if (!std::isfinite(segmentation.ncutValue)) {
         result.status = SegmentationStatus::Degenerate;
@@ -360,6 +383,8 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
     if (similarity && similarity->maxOffset() != band)
         similarity.reset(); // before the new one is allocated
     if (!similarity) {
+        if (inPlace)
+            returnFreedHeapMemory();
         FrameSimilarity computed = FrameSimilarity::compute(featureMatrix->values, band, {}, subRange(progress, 0.4, 0.9));
         m_cache->neighbourCurves[featuresKey] = {band, computed.neighbourSimilarity()};
         if (inPlace) // never two N x band matrices alive
@@ -474,7 +499,7 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
                 // One segment: no cut to search for, and Ncut(V) = 0 by definition.
                 setSingleSegment(result);
             } else {
-                const auto W = graph(params, subRange(progress, 0.3, 0.8));
+                auto W = graph(params, subRange(progress, 0.3, 0.8));
                 const bool edgeless = !hasEdges(*W);
                 if (edgeless)
                     result.warnings.push_back("at sigma = " + std::to_string(params.sigmaFrames)
@@ -484,10 +509,19 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
                     result.status = SegmentationStatus::Degenerate;
                     setSingleSegment(result);
                 } else {
-                    std::shared_ptr<const BandedMatrix> fineW;
-                    if (ncut && params.refineCuts && params.featureSet == FeatureSet::Windowed) {
-                        fineW = graphFor(Purpose::Refinement, params, subRange(progress, 0.8, 0.9));
-                    }
+                    // A one-shot engine drops W from its cache before the refinement's graph
+                    // is built, so that the two are never held together.
+                    const bool releaseW = m_caching == Caching::OneShot;
+                    FineGraph fineGraph;
+                    if (ncut && params.refineCuts && params.featureSet == FeatureSet::Windowed)
+                        fineGraph = [&](const ProgressCallback& fineProgress) {
+                            if (releaseW) {
+                                m_cache->graphs.erase(std::make_pair(featureKey(Purpose::Segmentation, params),
+                                                                     params.sigmaFrames));
+                                returnFreedHeapMemory(); // W's pages, before the refinement's features
+                            }
+                            return graphFor(Purpose::Refinement, params, fineProgress);
+                        };
                     const FeatureKey labelKey = featureKey(Purpose::Segmentation, params);
                     const LabelsOf labelsOf = [&](const std::vector<int>& cuts) {
                         auto& last = m_cache->lastLabels;
@@ -500,8 +534,8 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
                                              behaviourLabels(featureMatrix->values, cuts, labelParams)};
                         return last->labels;
                     };
-                    segmentWith(result, *m_clip, *featureMatrix, *W, fineW.get(), minSegmentFrames, labelsOf,
-                                subRange(progress, 0.9, 1.0));
+                    segmentWith(result, *m_clip, *featureMatrix, std::move(W), fineGraph, releaseW, minSegmentFrames,
+                                labelsOf, subRange(progress, 0.8, 1.0));
                 }
             }
         }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/segment/ncut_value.h"
 
+#include "core/segment/contiguous_ncut_sum.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -77,54 +79,10 @@ std::vector<int> frameLabelsFromCuts(int frameCount, const std::vector<int>& cut
 
 double contiguousNcutValue(const BandedMatrix& W, const std::vector<int>& cuts)
 {
-    const int n = W.size();
-    checkCuts(n, cuts);
-    // Row i of segment [s, e): its upper entries up to column e - 1 are within the segment,
-    // the rest cross to later segments. Two plain partial sums per row, no label lookups;
-    // four accumulators so that the sums are not one latency-bound chain.
-    auto sum = [](const float* v, int count) {
-        double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
-        int o = 0;
-        for (; o + 4 <= count; o += 4) {
-            a0 += v[o];
-            a1 += v[o + 1];
-            a2 += v[o + 2];
-            a3 += v[o + 3];
-        }
-        for (; o < count; ++o)
-            a0 += v[o];
-        return (a0 + a1) + (a2 + a3);
-    };
-    const int b = W.bandwidth();
-    std::vector<double> volume(cuts.size() + 1, 0.0), within(cuts.size() + 1, 0.0);
-    std::size_t segment = 0;
-    for (int i = 0; i < n; ++i) {
-        while (segment < cuts.size() && i >= cuts[segment])
-            ++segment;
-        const int end = segment < cuts.size() ? cuts[segment] : n;
-        const float* row = W.upperRow(i);
-        const int last = std::min(b, n - 1 - i);
-        const int inside = std::min(last, end - 1 - i); // entries 1..inside stay in the segment
-        const double in = sum(row + 1, inside);
-        const double out = sum(row + 1 + inside, last - inside);
-        within[segment] += row[0] + 2.0 * in;
-        volume[segment] += row[0] + 2.0 * in + out;
-        // The crossing entries (i, j >= end) add to the volumes of the later segments.
-        std::size_t later = segment + 1;
-        int o = inside + 1;
-        while (o <= last) {
-            const int segEnd = later < cuts.size() ? cuts[later] : n;
-            const int upTo = std::min(last, segEnd - 1 - i);
-            volume[later] += sum(row + o, upTo - o + 1);
-            o = upTo + 1;
-            ++later;
-        }
-    }
-    double ncut = 0.0;
-    for (std::size_t k = 0; k < volume.size(); ++k)
-        if (volume[k] > 0.0)
-            ncut += (volume[k] - within[k]) / volume[k];
-    return ncut;
+    checkCuts(W.size(), cuts);
+    return detail::contiguousNcutSum(
+        W.size(), W.bandwidth(), cuts, [&W](int i) { return W.upperRow(i); },
+        [](int) { return std::pair{0.0, 0.0}; }); // every row is given
 }
 
 } // namespace motioncuts

@@ -530,7 +530,8 @@ TEST(SegmentationEngine, CachedRunsEqualFreshRunsWhateverTheOrderOfSigmas)
         EXPECT_EQ(r.cuts, oneShot.cuts) << "sigma " << sigma;
         EXPECT_EQ(r.labels, fresh.labels) << "sigma " << sigma;
         EXPECT_DOUBLE_EQ(r.ncutValue, fresh.ncutValue) << "sigma " << sigma;
-        EXPECT_DOUBLE_EQ(r.ncutValue, oneShot.ncutValue) << "sigma " << sigma;
+        // A one-shot run frees W before refining, keeping what the refined cuts' Ncut on W needs: the same bits.
+        EXPECT_EQ(r.ncutValue, oneShot.ncutValue) << "sigma " << sigma;
         const std::vector<float> curve = cached.neighbourSimilarity(params);
         EXPECT_EQ(curve, SegmentationEngine(clip).neighbourSimilarity(params)) << "sigma " << sigma;
         EXPECT_EQ(curve, SegmentationEngine(clip, SegmentationEngine::Caching::OneShot).neighbourSimilarity(params));

@@ -7,3 +7,4 @@ motioncuts_add_test(contiguous_segments_test SOURCES contiguous_segments_test.cp
 motioncuts_add_test(exact_ncut_test SOURCES exact_ncut_test.cpp LIBS motioncuts::core_segment)
 motioncuts_add_test(spectral_ncut_test SOURCES spectral_ncut_test.cpp LIBS motioncuts::core_segment)
 motioncuts_add_test(behaviour_labels_test SOURCES behaviour_labels_test.cpp LIBS motioncuts::core_segment)
+motioncuts_add_test(cut_window_ncut_test SOURCES cut_window_ncut_test.cpp LIBS motioncuts::core_segment)
