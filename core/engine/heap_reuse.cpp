@@ -12,15 +12,8 @@ namespace motioncuts {
 void reuseFreedHeapMemory()
 {
 #if defined(__GLIBC__)
-    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_MMAP_THRESHOLD, int(kKeptBlockBytes));
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
-#endif
-}
-
-void returnFreedHeapMemory()
-{
-#if defined(__GLIBC__)
-    malloc_trim(0);
 #endif
 }
 

@@ -1,7 +1,15 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstddef>
+
 namespace motioncuts {
+
+/// Blocks up to this size stay in the heap for reuse (reuseFreedHeapMemory). A one-shot run
+/// frees a W larger than this before building the refinement's graph (at an hour of capture
+/// each is 0.6 GB); a smaller one is kept, since copying the rows the refined cuts' Ncut
+/// needs would cost more than it saves (at 120 fps on a 38 s clip that is all of W's 84 MB).
+inline constexpr std::size_t kKeptBlockBytes = std::size_t(256) << 20;
 
 /// Call once at the start of a process that runs many segmentations (the editor, `batch`,
 /// `library`, the evaluations). Each run allocates W, the refinement's W and the label
@@ -17,13 +25,5 @@ namespace motioncuts {
 /// One-shot `segment` runs and `batch` are unchanged by the larger limit. A no-op without
 /// glibc.
 void reuseFreedHeapMemory();
-
-/// Hands the heap's free pages back to the system (glibc's malloc_trim; a no-op without glibc).
-/// For a run that builds W in w's place (one-shot or a long clip), before w is allocated: the
-/// file's text and the feature stage's temporaries leave holes in the heap that W, one block
-/// (0.6 GB at an hour of capture), does not fit in, and a heap kept for reuse or for huge pages
-/// is not trimmed, so the holes would stay resident beside W: at the hour 1.1 GB of peak
-/// memory with `--no-refine` instead of 0.86 GB.
-void returnFreedHeapMemory();
 
 } // namespace motioncuts

@@ -383,8 +383,6 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
     if (similarity && similarity->maxOffset() != band)
         similarity.reset(); // before the new one is allocated
     if (!similarity) {
-        if (inPlace)
-            returnFreedHeapMemory();
         FrameSimilarity computed = FrameSimilarity::compute(featureMatrix->values, band, {}, subRange(progress, 0.4, 0.9));
         m_cache->neighbourCurves[featuresKey] = {band, computed.neighbourSimilarity()};
         if (inPlace) // never two N x band matrices alive
@@ -509,17 +507,15 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
                     result.status = SegmentationStatus::Degenerate;
                     setSingleSegment(result);
                 } else {
-                    // A one-shot engine drops W from its cache before the refinement's graph
-                    // is built, so that the two are never held together.
-                    const bool releaseW = m_caching == Caching::OneShot;
+                    // A one-shot engine drops a big W from its cache before the refinement's
+                    // graph is built, so that the two are never held together.
+                    const bool releaseW = m_caching == Caching::OneShot && W->memoryBytes() > kKeptBlockBytes;
                     FineGraph fineGraph;
                     if (ncut && params.refineCuts && params.featureSet == FeatureSet::Windowed)
                         fineGraph = [&](const ProgressCallback& fineProgress) {
-                            if (releaseW) {
+                            if (releaseW)
                                 m_cache->graphs.erase(std::make_pair(featureKey(Purpose::Segmentation, params),
                                                                      params.sigmaFrames));
-                                returnFreedHeapMemory(); // W's pages, before the refinement's features
-                            }
                             return graphFor(Purpose::Refinement, params, fineProgress);
                         };
                     const FeatureKey labelKey = featureKey(Purpose::Segmentation, params);
