@@ -37,7 +37,22 @@ void CutDocument::setRun(std::shared_ptr<const SegmentationOutput> run)
     if (run == m_run)
         return;
     releaseInBackground(std::exchange(m_run, std::move(run)));
+    m_runWithoutGraph.reset();
     emit runChanged();
+}
+
+std::shared_ptr<const SegmentationOutput> CutDocument::runWithoutGraph() const
+{
+    if (!m_runWithoutGraph && m_run) {
+        if (m_run->graph) {
+            auto copy = std::make_shared<SegmentationOutput>(*m_run);
+            copy->graph.reset();
+            m_runWithoutGraph = std::move(copy);
+        } else {
+            m_runWithoutGraph = m_run;
+        }
+    }
+    return m_runWithoutGraph;
 }
 
 int CutDocument::segmentFirst(int segment) const

@@ -57,6 +57,9 @@ public:
     /// The automatic run behind the cuts (null before the first one); commands swap it.
     const std::shared_ptr<const SegmentationOutput>& run() const { return m_run; }
     void setRun(std::shared_ptr<const SegmentationOutput> run);
+    /// The run without its W (null when there is no run), made once per run: what an undo
+    /// step keeps of it (CutStateCommand), so that a drag's many steps share one copy.
+    std::shared_ptr<const SegmentationOutput> runWithoutGraph() const;
 
     /// Where a cut may move to: strictly between its neighbours. Returns the clamped frame.
     int clampCut(int cutIndex, int frame) const;
@@ -84,6 +87,7 @@ private:
     bool m_handEdited = false;
     bool m_hasClip = false;
     std::shared_ptr<const SegmentationOutput> m_run;
+    mutable std::shared_ptr<const SegmentationOutput> m_runWithoutGraph;
 };
 
 } // namespace motioncuts

@@ -3,6 +3,7 @@
 
 #include "ui/session/cut_document.h"
 #include "ui/workers/background_release.h"
+#include "ui/workers/segmentation_output.h"
 
 #include <utility>
 
@@ -17,8 +18,8 @@ CutStateCommand::CutStateCommand(CutDocument* document, CutState after, const QS
     : m_document(document)
     , m_before(document->state())
     , m_after(std::move(after))
-    , m_runBefore(document->run())
-    , m_runAfter(options.automatic ? std::move(options.run) : m_runBefore)
+    , m_runBefore(keep(document->run(), document->runWithoutGraph()))
+    , m_runAfter(options.automatic ? keep(options.run) : m_runBefore)
     , m_wasHandEdited(document->isHandEdited())
     , m_handEditedAfter(!options.automatic)
     , m_gesture(options.gesture)
@@ -28,21 +29,41 @@ CutStateCommand::CutStateCommand(CutDocument* document, CutState after, const QS
 
 CutStateCommand::~CutStateCommand()
 {
-    releaseInBackground(std::move(m_runBefore));
-    releaseInBackground(std::move(m_runAfter));
+    releaseInBackground(std::move(m_runBefore.withoutGraph));
+    releaseInBackground(std::move(m_runAfter.withoutGraph));
+}
+
+CutStateCommand::KeptRun CutStateCommand::keep(const std::shared_ptr<const SegmentationOutput>& run,
+                                               std::shared_ptr<const SegmentationOutput> withoutGraph)
+{
+    if (!run || !run->graph)
+        return {run, run};
+    if (!withoutGraph) {
+        auto copy = std::make_shared<SegmentationOutput>(*run);
+        copy->graph.reset();
+        withoutGraph = std::move(copy);
+    }
+    return {run, std::move(withoutGraph)};
+}
+
+std::shared_ptr<const SegmentationOutput> CutStateCommand::restore(const KeptRun& kept)
+{
+    if (auto whole = kept.whole.lock())
+        return whole;
+    return kept.withoutGraph;
 }
 
 void CutStateCommand::redo()
 {
     m_document->setState(m_after);
-    m_document->setRun(m_runAfter);
+    m_document->setRun(restore(m_runAfter));
     m_document->setHandEdited(m_handEditedAfter);
 }
 
 void CutStateCommand::undo()
 {
     m_document->setState(m_before);
-    m_document->setRun(m_runBefore);
+    m_document->setRun(restore(m_runBefore));
     m_document->setHandEdited(m_wasHandEdited);
 }
 

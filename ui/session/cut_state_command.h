@@ -17,7 +17,8 @@ struct SegmentationOutput;
 ///
 /// Hand edits keep the run on screen and mark the document hand edited; an automatic
 /// result installs its run and clears the flag, so undo brings back the earlier cuts with
-/// the run (and parameters) they came from. Steps of one gesture (a mouse drag pushes one
+/// the run (and parameters) they came from, its graph recomputed if it was freed meanwhile
+/// (steps do not keep graphs alive: each new sigma's W would pile up). Steps of one gesture (a mouse drag pushes one
 /// per frame it crosses) merge into one; a gesture that ends where it began leaves none.
 class CutStateCommand : public QUndoCommand {
 public:
@@ -45,11 +46,23 @@ public:
     const CutState& after() const { return m_after; }
 
 private:
+    /// A run as a step keeps it: everything but its W (0.6 GB at an hour of capture), which
+    /// it only watches. Undo and redo bring back the run itself while something else still
+    /// holds it, else the copy without W, whose graph the session then asks for again.
+    struct KeptRun {
+        std::weak_ptr<const SegmentationOutput> whole;
+        std::shared_ptr<const SegmentationOutput> withoutGraph;
+    };
+    /// `withoutGraph`: run's copy without W (CutDocument::runWithoutGraph), made here if null.
+    static KeptRun keep(const std::shared_ptr<const SegmentationOutput>& run,
+                        std::shared_ptr<const SegmentationOutput> withoutGraph = nullptr);
+    static std::shared_ptr<const SegmentationOutput> restore(const KeptRun& kept);
+
     CutDocument* m_document;
     CutState m_before;
     CutState m_after;
-    std::shared_ptr<const SegmentationOutput> m_runBefore;
-    std::shared_ptr<const SegmentationOutput> m_runAfter;
+    KeptRun m_runBefore;
+    KeptRun m_runAfter;
     bool m_wasHandEdited;
     bool m_handEditedAfter;
     int m_gesture;

@@ -74,6 +74,7 @@ EditorSession::EditorSession(UserDialogs* dialogs, QObject* parent)
     });
     connect(m_worker, &SegmentationWorker::progress, this, [this](quint64, double fraction) { emit segmentationProgress(fraction); });
     connect(m_worker, &SegmentationWorker::resultReady, this, &EditorSession::applyOutput);
+    connect(m_worker, &SegmentationWorker::graphReady, this, &EditorSession::applyGraph);
     connect(m_worker, &SegmentationWorker::failed, this, [this](quint64 jobId, const QString& message) {
         emit statusMessage(message);
         emit segmentationFailed(jobId, message);
@@ -562,8 +563,24 @@ void EditorSession::onRunChanged()
         m_params = run->result.params;
         emit paramsChanged(m_params);
         updateSuggestedK();
+        // A run brought back by undo or redo after its W was freed: the heatmap needs it.
+        if (!run->graph && m_worker->hasClip()) {
+            m_graphRequest = m_worker->requestGraph(run->result.params);
+            m_graphFor = run;
+        }
     }
     emit runChanged();
+}
+
+void EditorSession::applyGraph(const SegmentationOutput& output)
+{
+    const auto& run = m_document->run();
+    if (output.jobId != m_graphRequest || !run || run != m_graphFor.lock())
+        return; // the run on screen has changed since it was asked for
+    auto withGraph = std::make_shared<SegmentationOutput>(*run);
+    withGraph->graph = output.graph;
+    m_document->setRun(std::move(withGraph));
+    emit graphRestored();
 }
 
 std::shared_ptr<const SegmentationOutput> EditorSession::lastOutput() const

@@ -10,6 +10,7 @@
 #include <QObject>
 #include <QString>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -161,6 +162,8 @@ signals:
     /// A result reached the document (after any question about hand edits).
     void segmentationApplied(quint64 jobId);
     void segmentationFailed(quint64 jobId, const QString& message);
+    /// The run on screen got back the W it was shown without (see CutStateCommand).
+    void graphRestored();
     /// Title, modified flag or project path changed.
     void titleChanged();
     /// Anything that a saved project or a recovery file holds changed.
@@ -179,6 +182,7 @@ private:
     bool loadGroundTruthNow(const QString& path);
     void applyOutput(const SegmentationOutput& output);
     void onRunChanged();
+    void applyGraph(const SegmentationOutput& output);
     void evaluate();
     void updateSuggestedK();
     void requestSegmentation();
@@ -194,6 +198,8 @@ private:
     bool m_firstResultForClip = true;
     bool m_keepDocumentOnNextResult = false; ///< a project's saved cuts win over the next run
     bool m_unsavedRestore = false;           ///< restored from recovery: modified until saved
+    std::uint64_t m_graphRequest = 0;        ///< the worker job recomputing the shown run's W
+    std::weak_ptr<const SegmentationOutput> m_graphFor; ///< the run it is for
 
     SegmentationParams m_params;
     bool m_kSetByHand = false;

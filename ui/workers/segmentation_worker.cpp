@@ -39,6 +39,16 @@ void SegmentationWorker::setClip(std::shared_ptr<const Clip> clip)
 
 std::uint64_t SegmentationWorker::request(const SegmentationParams& params)
 {
+    return enqueue(Job::Segmentation, params);
+}
+
+std::uint64_t SegmentationWorker::requestGraph(const SegmentationParams& params)
+{
+    return enqueue(Job::Graph, params);
+}
+
+std::uint64_t SegmentationWorker::enqueue(Job job, const SegmentationParams& params)
+{
     const std::uint64_t jobId = m_jobs.start();
     if (!m_engine) {
         emit failed(jobId, tr("No clip is open."));
@@ -46,7 +56,7 @@ std::uint64_t SegmentationWorker::request(const SegmentationParams& params)
     }
     ++m_running;
     auto engine = m_engine;
-    m_pool.start([this, engine, jobId, params] { execute(engine, jobId, params); });
+    m_pool.start([this, engine, jobId, job, params] { execute(engine, jobId, job, params); });
     return jobId;
 }
 
@@ -68,7 +78,8 @@ void SegmentationWorker::reportFailure(std::uint64_t jobId, const QString& messa
     }, Qt::QueuedConnection);
 }
 
-void SegmentationWorker::execute(std::shared_ptr<SegmentationEngine> engine, std::uint64_t jobId, SegmentationParams params)
+void SegmentationWorker::execute(std::shared_ptr<SegmentationEngine> engine, std::uint64_t jobId, Job job,
+                                 SegmentationParams params)
 {
     // Runs on the pool thread. Signals emitted here are queued to the GUI thread; `this`
     // outlives the job because the destructor waits for the pool.
@@ -81,7 +92,8 @@ void SegmentationWorker::execute(std::shared_ptr<SegmentationEngine> engine, std
         QMetaObject::invokeMethod(this, [this, jobId] { emit jobCancelled(jobId); }, Qt::QueuedConnection);
         return;
     }
-    QMetaObject::invokeMethod(this, [this, jobId] { emit started(jobId); }, Qt::QueuedConnection);
+    if (job == Job::Segmentation)
+        QMetaObject::invokeMethod(this, [this, jobId] { emit started(jobId); }, Qt::QueuedConnection);
     QElapsedTimer throttle;
     throttle.start();
     auto callback = [&](double fraction) {
@@ -100,6 +112,15 @@ void SegmentationWorker::execute(std::shared_ptr<SegmentationEngine> engine, std
     try {
         SegmentationOutput output;
         output.jobId = jobId;
+        if (job == Job::Graph) {
+            output.result.params = params;
+            output.graph = engine->graph(params, callback);
+            QMetaObject::invokeMethod(this, [this, output = std::move(output)] {
+                if (isCurrent(output.jobId))
+                    emit graphReady(output);
+            }, Qt::QueuedConnection);
+            return;
+        }
         output.result = engine->run(params, callback);
         if (output.result.status == SegmentationStatus::Cancelled || !isCurrent(jobId)) {
             QMetaObject::invokeMethod(this, [this, jobId] { emit jobCancelled(jobId); }, Qt::QueuedConnection);

@@ -39,6 +39,9 @@ public:
 
     /// Queues a segmentation with these params; returns its job id (strictly increasing).
     std::uint64_t request(const SegmentationParams& params);
+    /// Queues W alone for `params` (a run brought back by undo whose graph was freed): a job
+    /// like request()'s, newest wins, delivered by graphReady and announced by no `started`.
+    std::uint64_t requestGraph(const SegmentationParams& params);
     /// Makes every queued or running job stale.
     void cancel();
 
@@ -54,13 +57,17 @@ signals:
     void progress(quint64 jobId, double fraction);
     /// The newest job finished (status Ok, NotConverged or Degenerate).
     void resultReady(const motioncuts::SegmentationOutput& output);
+    /// The newest job was a requestGraph(): output.result.params and output.graph are set.
+    void graphReady(const motioncuts::SegmentationOutput& output);
     /// The newest job threw; `message` says why in words a user can act on.
     void failed(quint64 jobId, const QString& message);
     /// A job stopped because a newer one exists (for diagnostics and benchmarks).
     void jobCancelled(quint64 jobId);
 
 private:
-    void execute(std::shared_ptr<SegmentationEngine> engine, std::uint64_t jobId, SegmentationParams params);
+    enum class Job { Segmentation, Graph };
+    std::uint64_t enqueue(Job job, const SegmentationParams& params);
+    void execute(std::shared_ptr<SegmentationEngine> engine, std::uint64_t jobId, Job job, SegmentationParams params);
     void reportFailure(std::uint64_t jobId, const QString& message);
     bool isCurrent(std::uint64_t jobId) const { return m_jobs.isCurrent(jobId); }
 

@@ -5,6 +5,7 @@
 // a restored session stays unsaved until saved.
 #include "ui/session/editor_session.h"
 
+#include "core/engine/segmentation_engine.h"
 #include "tests/support/shared_data.h"
 #include "tests/ui/recording_dialogs.h"
 #include "ui/session/cut_document.h"
@@ -14,7 +15,10 @@
 #include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QThreadPool>
 #include <QUndoStack>
+
+#include <cstring>
 
 #include <gtest/gtest.h>
 
@@ -97,6 +101,48 @@ TEST_F(EditorSessionTest, ANewResultAsksBeforeReplacingHandEditsAndUndoBringsBac
     EXPECT_EQ(session.cuts()->state(), edited);
     EXPECT_EQ(session.lastOutput(), runBefore);
     EXPECT_EQ(session.params().k, 4);
+}
+
+TEST_F(EditorSessionTest, UndoStepsDoNotKeepTheGraphsOfTheirRunsAliveAndUndoBringsAFreedOneBack)
+{
+    // Every new sigma is a new W (0.6 GB at an hour of capture): steps that held their runs'
+    // graphs piled them up. Seven runs, each a step (K alternates, so the cuts differ).
+    openDemo(4);
+    std::vector<std::weak_ptr<const BandedMatrix>> graphs{session.lastOutput()->graph};
+    const SegmentationParams first = session.lastOutput()->result.params;
+    int k = 4;
+    // Sigmas above the first run's: the engine's cache drops the smallest key first.
+    for (double sigma : {330.0, 360.0, 400.0, 450.0, 500.0, 560.0}) {
+        SegmentationParams params = session.params();
+        params.sigmaFrames = sigma;
+        params.k = k = (k == 4 ? 5 : 4);
+        session.setParams(params);
+        ASSERT_TRUE(waitForRun()) << "sigma " << sigma;
+        ASSERT_TRUE(session.lastOutput()->graph);
+        graphs.push_back(session.lastOutput()->graph);
+    }
+    ASSERT_EQ(session.undoStack()->count(), 6);
+    QThreadPool::globalInstance()->waitForDone(); // replaced runs are freed on pool threads
+    int alive = 0;
+    for (const auto& graph : graphs)
+        alive += graph.expired() ? 0 : 1;
+    // What remains is the engine's cache of recent graphs (a few W's and their refinements').
+    EXPECT_LE(alive, 4) << "of " << graphs.size() << " graphs";
+    EXPECT_TRUE(graphs.front().expired()) << "the first run's W outlived every cache";
+
+    // Undo to the first run: it comes back without W, and the session recomputes it.
+    QSignalSpy restored(&session, &EditorSession::graphRestored);
+    while (session.undoStack()->canUndo())
+        session.undoStack()->undo();
+    ASSERT_EQ(session.lastOutput()->result.params.sigmaFrames, first.sigmaFrames);
+    ASSERT_TRUE(restored.count() > 0 || restored.wait(120000));
+    const auto& graph = session.lastOutput()->graph;
+    ASSERT_TRUE(graph);
+    const auto fresh = SegmentationEngine(session.clip()).graph(first);
+    ASSERT_EQ(graph->size(), fresh->size());
+    ASSERT_EQ(graph->bandwidth(), fresh->bandwidth());
+    EXPECT_EQ(std::memcmp(graph->upperRow(0), fresh->upperRow(0), fresh->memoryBytes()), 0);
+    EXPECT_EQ(session.cuts()->cuts(), session.lastOutput()->result.cuts);
 }
 
 TEST_F(EditorSessionTest, EditsThatCannotBeMadeSaySoAndPushNothing)
