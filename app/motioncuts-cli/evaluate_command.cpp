@@ -34,7 +34,7 @@ struct Variant {
     const char* name;
     Method method;
     FeatureSet features;
-    bool refine = true; ///< windowed features: re-place the cuts on the per-frame graph
+    bool refine = true; ///< windowed features: re-place the cuts on the half-window graph
 };
 
 /// The paper's own method (its features), MotionCuts' default and the variants in between,

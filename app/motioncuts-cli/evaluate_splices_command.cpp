@@ -277,17 +277,23 @@ std::vector<Row> tableRows(const EvaluateSplicesOptions& options)
                                 }});
         }
         // Not a structured binding: clang before 16 cannot capture one in a lambda.
-        for (const auto& autoRow : autos)
-            rows.push_back({prefix + ", " + autoRow.first, true,
-                            [p, suggestion = autoRow.second](SegmentationEngine& engine, const Clip&, int) {
-                                SegmentationParams q = p;
-                                q.autoSigma = q.autoK = true;
-                                const ParameterSuggestion chosenParams = suggestParameters(engine, q, {}, suggestion);
-                                q.autoSigma = q.autoK = false;
-                                q.sigmaFrames = chosenParams.sigmaFrames;
-                                q.k = chosenParams.k;
-                                return outcomeOf(engine.run(q));
-                            }});
+        for (const bool refine : {true, false}) {
+            if (!refine && !options.unrefined)
+                continue;
+            SegmentationParams a = p;
+            a.refineCuts = refine;
+            for (const auto& autoRow : autos)
+                rows.push_back({prefix + (refine ? ", " : " unrefined, ") + autoRow.first, true,
+                                [a, suggestion = autoRow.second](SegmentationEngine& engine, const Clip&, int) {
+                                    SegmentationParams q = a;
+                                    q.autoSigma = q.autoK = true;
+                                    const ParameterSuggestion chosenParams = suggestParameters(engine, q, {}, suggestion);
+                                    q.autoSigma = q.autoK = false;
+                                    q.sigmaFrames = chosenParams.sigmaFrames;
+                                    q.k = chosenParams.k;
+                                    return outcomeOf(engine.run(q));
+                                }});
+        }
     }
     if (!options.noBaselines) {
         for (double sigma : sigmas)

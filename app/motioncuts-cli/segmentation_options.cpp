@@ -88,7 +88,7 @@ void SegmentationOptions::addAutomatic(CLI::App& command)
 
 void SegmentationOptions::addRefine(CLI::App& command)
 {
-    command.add_flag("--no-refine", noRefine, "Keep the windowed graph's cuts instead of re-placing them on per-frame features");
+    command.add_flag("--no-refine", noRefine, "Keep the windowed graph's cuts instead of re-placing them on the features over half the window");
 }
 
 void SegmentationOptions::addBehaviours(CLI::App& command)

@@ -702,7 +702,7 @@ class Cancelled(Exception):
         "sigma_seconds (default 5, as the editor shows it) or sigma_frames (at working_fps), not both;\n"
         "method: " + methodNames() + "; features: " + featureSetNames() + ".\n"
         "auto_k / auto_sigma choose K / sigma from the data. refine re-places the windowed graph's cuts\n"
-        "on per-frame features. progress(fraction) is called now and then; returning False stops the\n"
+        "on the features over half the window. progress(fraction) is called now and then; returning False stops the\n"
         "run (motioncuts.Cancelled). The GIL is released while it runs; Ctrl-C interrupts it.";
     m.def("segment", &segment, "clip"_a, py::kw_only(), "sigma_seconds"_a = py::none(), "sigma_frames"_a = py::none(),
           "k"_a = defaults.k, "method"_a = std::string(methodName(defaults.method)), "auto_k"_a = defaults.autoK,

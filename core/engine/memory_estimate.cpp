@@ -142,7 +142,7 @@ MemoryEstimate estimateSegmentationMemory(const Clip& clip, const SegmentationPa
     if (params.refineCuts && params.featureSet == FeatureSet::Windowed
         && (params.method == Method::Exact || params.method == Method::Spectral)) {
         const MemoryEstimate fine =
-            estimateMemory(n, 4 * others, FeatureSet::Quaternions, band, Method::Exact, k, joints, similarity);
+            estimateMemory(n, columns, FeatureSet::Windowed, band, Method::Exact, k, joints, similarity);
         e.refinementBytes = fine.featureKeptBytes + fine.similarityBytes + fine.graphBytes;
     }
     return e;

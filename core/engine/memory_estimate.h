@@ -35,7 +35,7 @@ struct MemoryEstimate {
     std::size_t similarityBytes = 0; ///< FrameSimilarity band N x (band + 1) floats plus its work blocks
     std::size_t graphBytes = 0;      ///< W, N x (band + 1) floats (0 when built in w's place)
     std::size_t solverBytes = 0;     ///< DP tables / Lanczos basis / baseline work arrays
-    /// Cut refinement (SegmentationParams::refineCuts): the per-frame features, their frame
+    /// Cut refinement (SegmentationParams::refineCuts): the half-window features, their frame
     /// similarity and their W, kept next to the windowed ones.
     std::size_t refinementBytes = 0;
 

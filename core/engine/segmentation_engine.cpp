@@ -34,10 +34,10 @@ namespace {
 
 /// Entries of t = exp(-|i-j|/sigma) below this are dropped from W (see MotionSimilarityGraph).
 constexpr double kTemporalTolerance = kGraphTemporalTolerance;
-/// Features of the graph that re-places the windowed set's cuts: Barbic et al.'s per-frame
-/// joint rotations (per-frame joint angles with velocities placed cuts worse). Each cut may
-/// move by one feature window. See SegmentationParams::refineCuts for what it costs and buys.
-constexpr FeatureSet kRefinementFeatures = FeatureSet::Quaternions;
+/// The graph that re-places the windowed set's cuts is the windowed set's with a window this
+/// fraction of the segmentation's (0.5 s for the default 1 s). Each cut may move by one
+/// segmentation window. See SegmentationParams::refineCuts for what it buys.
+constexpr double kRefinementWindowFraction = 0.5;
 
 /// Identifies a feature matrix: the set, the working rate, the summary window and whether
 /// it is projected onto its leading principal axes.
@@ -53,14 +53,13 @@ ProgressCallback subRange(const ProgressCallback& progress, double from, double 
 
 /// The features a graph is built on. Segmentation: the params' set; the rich sets carry a
 /// few hundred correlated columns, and their leading principal axes keep the frame distances
-/// (and so w) almost unchanged at a fraction of the cost. Refinement: the per-frame joint
-/// rotations, projected the same way (116 columns -> at most 48; the cuts on 86_01/86_09 and
-/// the splice scores of the refinement are unchanged, its w costs about 2.4x less). The
-/// baselines keep the unprojected rotations: Barbic et al.'s methods do their own PCA.
+/// (and so w) almost unchanged at a fraction of the cost. Refinement: the windowed set with a
+/// shorter window, projected the same way. The baselines keep the unprojected rotations:
+/// Barbic et al.'s methods do their own PCA.
 FeatureKey featureKey(SegmentationEngine::Purpose purpose, const SegmentationParams& params)
 {
     if (purpose == SegmentationEngine::Purpose::Refinement)
-        return {kRefinementFeatures, params.workingFps, 0.0, true};
+        return {FeatureSet::Windowed, params.workingFps, params.featureWindowSeconds * kRefinementWindowFraction, true};
     // The window only shapes the windowed set; keep one cache entry for the others.
     const double window = params.featureSet == FeatureSet::Windowed ? params.featureWindowSeconds : 0.0;
     const bool reduced = params.featureSet == FeatureSet::Windowed || params.featureSet == FeatureSet::JointAngles;

@@ -52,7 +52,7 @@ public:
     /// Source frame number of each working frame.
     std::vector<int> workingFrameNumbers(const SegmentationParams& params);
 
-    /// Which graph a stage belongs to: the one the params describe, or the per-frame graph
+    /// Which graph a stage belongs to: the one the params describe, or the half-window graph
     /// that refines its cuts (SegmentationParams::refineCuts).
     enum class Purpose { Segmentation, Refinement };
 

@@ -21,11 +21,12 @@ struct SegmentationParams {
     double minSegmentSeconds = 1.0;  ///< shortest segment the ncut solvers may report
     double featureWindowSeconds = 1.0; ///< FeatureSet::Windowed: width of the mean/spread window (chosen on splices: evaluate-splices)
     /// FeatureSet::Windowed with an ncut method: re-place the cuts, each within one window of
-    /// where the windowed graph put it, by the exact Ncut on the graph of per-frame joint
-    /// rotations (FeatureSet::Quaternions, same sigma). The window tells the behaviours apart
-    /// but blurs each boundary over its width; per-frame features place it.
-    /// On by default although it costs ~4 points of F1 at 1 s on the splices with the 1 s
-    /// window: without it 86_09 falls to 75 with the true K, below the subject-86 guard.
+    /// where the windowed graph put it, by the exact Ncut on the graph of the same features
+    /// over half the window (same sigma). The window tells the behaviours apart but blurs
+    /// each boundary over its width; the shorter one places it. Chosen on the splices (seeds 7
+    /// and 11, 200 per data set): F1 at 0.5 s 87.0 / 86.4 against 85.2 / 82.9 unrefined and
+    /// 79.8 / 77.7 when the per-frame joint rotations re-placed the cuts; at 1 s 90.1 / 89.3,
+    /// 90.7 / 89.7 and 85.2 / 83.5. Unrefined, 86_09 falls to 75 with the true K.
     bool refineCuts = true;
     /// Ncut methods: segments of one behaviour get one label (behaviourLabels on the features
     /// the graph was built from). 0 = the number of behaviours is chosen from the data.

@@ -9,7 +9,7 @@ Times whole `motioncuts-cli segment` processes (reading the file included) and s
 fit alone on W exported by the same run (--export-graph), in turn (ours, theirs, ours, ...) so
 that a drifting machine moves both; reports each median, the median of the pair-by-pair
 ratios with its range, and the Ncut value of each answer on W. Three MotionCuts runs:
-  default   the user's answer: exact Ncut, then the cuts refined on the per-frame graph
+  default   the user's answer: exact Ncut, then the cuts refined on the half-window graph
             (the refined cuts are not a cut of W alone; their Ncut on W is reported);
   exact     --no-refine: the exact Ncut of W, the same problem scikit-learn relaxes;
   spectral  --method spectral --no-refine: the paper's relaxation, like for like.

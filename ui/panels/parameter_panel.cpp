@@ -73,9 +73,9 @@ ParameterPanel::ParameterPanel(QWidget* parent)
     for (FeatureSet f : {FeatureSet::RootDistances, FeatureSet::JointAngles, FeatureSet::Quaternions, FeatureSet::Windowed})
         m_featureSet->addItem(featureLabel(f), int(f));
     form->addRow(tr("&Features:"), m_featureSet);
-    m_refineCuts = new QCheckBox(tr("Refine cuts on per-frame poses"));
+    m_refineCuts = new QCheckBox(tr("Refine cuts on a half window"));
     m_refineCuts->setToolTip(tr("Windowed features: re-place each cut, within one window, by the normalized cut "
-                                "on per-frame joint rotations (the window blurs boundaries)"));
+                                "on the same features over half the window (the window blurs boundaries)"));
     form->addRow(m_refineCuts);
 
     m_workingFps = new QDoubleSpinBox;

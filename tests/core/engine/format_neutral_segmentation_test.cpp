@@ -33,11 +33,13 @@ struct Pinned {
 /// Since then the features are the joints' rotations (matrices in the windowed set,
 /// quaternions in the refinement), not the file's Euler channels: 86_01's last cut moved one
 /// working frame, 86_09 at K 7 two cuts by 2 frames; the F1 of every trial is unchanged.
+/// Then the refinement moved to the windowed set over half the window (chosen on the
+/// splices, where it gains 4-6 points of F1 at 1 s), and every cut here moved with it.
 const Pinned kPinned[] = {
-    {"cmu/86/86_01.amc", 150, 7, {565, 1145, 1957, 2505, 3293, 4109}, 3.149062929532335},
-    {"cmu/86/86_09.amc", 150, 7, {677, 1349, 2133, 2929, 3637, 4201}, 3.2846391090994995},
-    {"cmu/86/86_09.amc", 450, 5, {1049, 2133, 2933, 3669}, 2.9036699284862184},
-    {"demo", 150, 6, {773, 1553, 2297, 3061, 3553}, 2.4702745360995952},
+    {"cmu/86/86_01.amc", 150, 7, {573, 1145, 1933, 2521, 3269, 4073}, 3.141554312074569},
+    {"cmu/86/86_09.amc", 150, 7, {717, 1377, 2081, 2941, 3645, 4245}, 3.2782284347253459},
+    {"cmu/86/86_09.amc", 450, 5, {1077, 2081, 2965, 3705}, 2.8980187433900633},
+    {"demo", 150, 6, {809, 1581, 2289, 3033, 3589}, 2.451687585920749},
 };
 
 std::shared_ptr<const Clip> open(const std::string& name)

@@ -450,7 +450,7 @@ TEST(SegmentationEngine, EqualsDirectCoreCalls)
     EXPECT_DOUBLE_EQ(r.ncutValue, direct.ncutValue);
 }
 
-TEST(SegmentationEngine, RefinedCutsAreTheWindowRestrictedOptimumOnThePerFrameGraph)
+TEST(SegmentationEngine, RefinedCutsAreTheWindowRestrictedOptimumOnTheHalfWindowGraph)
 {
     const auto clip = demoClip();
     SegmentationParams params; // windowed features, exact Ncut, refinement on
@@ -464,14 +464,15 @@ TEST(SegmentationEngine, RefinedCutsAreTheWindowRestrictedOptimumOnThePerFrameGr
     ASSERT_EQ(coarse.cuts.size(), 4u);
     ASSERT_EQ(refined.cuts.size(), coarse.cuts.size());
 
-    // The same problem by hand: the exact Ncut on the graph of the quaternion features (on
-    // their principal axes, 99 % of the variance, at most 48), every cut within one feature
-    // window of the coarse cut (working frames).
+    // The same problem by hand: the exact Ncut on the graph of the windowed features over
+    // half the window (on their principal axes, 99 % of the variance, at most 48), every cut
+    // within one (whole) feature window of the coarse cut (working frames).
     FeatureOptions options;
     options.workingFps = params.workingFps;
+    options.windowSeconds = 0.5 * params.featureWindowSeconds;
     options.reducedEnergy = 0.99;
     options.maxReducedDimension = 48;
-    const FeatureMatrix fine = FeatureExtractor::extract(*clip, FeatureSet::Quaternions, options);
+    const FeatureMatrix fine = FeatureExtractor::extract(*clip, FeatureSet::Windowed, options);
     const int band = MotionSimilarityGraph::bandFor(params.sigmaFrames, 1e-4, fine.frameCount());
     const BandedMatrix W = MotionSimilarityGraph::build(FrameSimilarity::compute(fine.values, band), params.sigmaFrames);
     std::vector<int> rowOfFrame(std::size_t(clip->motion.frameCount()) + 1, -1);
