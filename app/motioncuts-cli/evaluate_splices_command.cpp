@@ -566,7 +566,7 @@ CommandAction addEvaluateSplicesCommand(CLI::App& app)
         ->take_all()
         ->check(CLI::IsMember({"ncut", "null", "excess", "kkm"}));
     command->add_flag("--sweep", options->sweep, "Rows for a grid of automatic-K rules and thresholds");
-    command->add_flag("--unrefined", options->unrefined, "A row for the default without cut refinement");
+    command->add_flag("--unrefined", options->unrefined, "Rows for the default without cut refinement (true and automatic K)");
     command->add_flag("--no-baselines", options->noBaselines, "Skip the paper's method and Barbic et al.'s baselines");
     command->add_flag("--no-auto", options->noAuto, "Skip the automatic-K rows");
     command->add_flag("--verbose", options->verbose, "Print every splice's cuts");
