@@ -20,6 +20,7 @@
 #include "ui/views/segment_list_model.h"
 #include "ui/views/segment_list_view.h"
 #include "ui/workers/segmentation_worker.h"
+#include "ui/views/msg_heatmap.h"
 #include "ui/views/similarity_plot.h"
 #include "ui/views/timeline_widget.h"
 #include "ui/dialogs/user_dialogs.h"
@@ -32,6 +33,7 @@
 #include <QMenu>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QThreadPool>
 #include <QPushButton>
 #include <QSettings>
 #include <QUrl>
@@ -594,6 +596,41 @@ TEST_F(MainWindowTest, EveryRedoKeyRedoesOnceThroughTheWindowsShortcuts)
     const int total = int(keys.size());
     keys.removeDuplicates();
     EXPECT_EQ(int(keys.size()), total);
+}
+
+TEST_F(MainWindowTest, CtrlZBackToAnEarlierSigmaShowsItsGraphAgain)
+{
+    // Undo steps do not keep their runs' W alive (each new sigma is a new W): undoing to a
+    // run whose W was freed shows its cuts at once and its heatmap once W is recomputed.
+    openDemo();
+    const SegmentationParams firstParams = window->session()->lastOutput()->result.params;
+    std::weak_ptr<const BandedMatrix> firstGraph = window->session()->lastOutput()->graph;
+    ASSERT_FALSE(firstGraph.expired());
+    const std::vector<int> firstCuts = window->session()->cuts()->cuts();
+    int k = firstParams.k;
+    for (int sigma : {330, 360, 400, 450, 500, 560}) { // above the first: the engine's cache drops it
+        k = k == firstParams.k ? firstParams.k + 1 : firstParams.k; // other cuts: each run is a step
+        typeInto(window->parameterPanel()->kBox(), QString::number(k));
+        ASSERT_TRUE(waitForRun());
+        typeInto(window->parameterPanel()->sigmaFramesBox(), QString::number(sigma));
+        ASSERT_TRUE(waitForRun()) << "sigma " << sigma;
+    }
+    ASSERT_GE(window->session()->undoStack()->count(), 6);
+    QThreadPool::globalInstance()->waitForDone(); // replaced runs are freed off the GUI thread
+    EXPECT_TRUE(firstGraph.expired()) << "an undo step kept the first run's W alive";
+
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    QSignalSpy restored(window->session(), &EditorSession::graphRestored);
+    for (int presses = 0; window->session()->undoStack()->canUndo() && presses < 100; ++presses)
+        QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_FALSE(window->session()->undoStack()->canUndo());
+    EXPECT_EQ(window->session()->cuts()->cuts(), firstCuts);
+    EXPECT_EQ(window->parameterPanel()->sigmaFramesBox()->value(), firstParams.sigmaFrames);
+    ASSERT_TRUE(restored.count() > 0 || restored.wait(120000));
+    ASSERT_TRUE(window->session()->lastOutput()->graph);
+    EXPECT_EQ(window->heatmap()->heatmap().frameCount(), window->session()->lastOutput()->graph->size())
+        << "the heatmap shows the restored W";
 }
 
 TEST_F(MainWindowTest, TheRecentFilesMenuListsTheOpenedClipAndReopensIt)
