@@ -280,10 +280,12 @@ void MainWindow::connectSession()
         m_jobLabel->setBusy(true);
     });
     connect(s, &EditorSession::segmentationProgress, this, [this](double fraction) { m_progress->setValue(int(std::lround(fraction * 100.0))); });
-    connect(s, &EditorSession::segmentationApplied, this, [this] {
+    const auto jobFinished = [this] {
         m_progress->hide();
         m_jobLabel->setBusy(false);
-    });
+    };
+    connect(s, &EditorSession::segmentationApplied, this, jobFinished);
+    connect(s, &EditorSession::graphRestored, this, jobFinished);
     connect(s, &EditorSession::segmentationFailed, this, [this](quint64, const QString& message) {
         m_progress->hide();
         m_jobLabel->showFailed();

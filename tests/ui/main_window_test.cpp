@@ -631,6 +631,10 @@ TEST_F(MainWindowTest, CtrlZBackToAnEarlierSigmaShowsItsGraphAgain)
     ASSERT_TRUE(window->session()->lastOutput()->graph);
     EXPECT_EQ(window->heatmap()->heatmap().frameCount(), window->session()->lastOutput()->graph->size())
         << "the heatmap shows the restored W";
+    const auto bars = window->statusBar()->findChildren<QProgressBar*>();
+    ASSERT_FALSE(bars.isEmpty());
+    for (const QProgressBar* bar : bars)
+        EXPECT_FALSE(bar->isVisible()) << "the progress of the recomputation is over";
 }
 
 TEST_F(MainWindowTest, TheRecentFilesMenuListsTheOpenedClipAndReopensIt)

@@ -574,12 +574,14 @@ void EditorSession::onRunChanged()
 
 void EditorSession::applyGraph(const SegmentationOutput& output)
 {
+    if (output.jobId != m_graphRequest)
+        return;
     const auto& run = m_document->run();
-    if (output.jobId != m_graphRequest || !run || run != m_graphFor.lock())
-        return; // the run on screen has changed since it was asked for
-    auto withGraph = std::make_shared<SegmentationOutput>(*run);
-    withGraph->graph = output.graph;
-    m_document->setRun(std::move(withGraph));
+    if (run && run == m_graphFor.lock()) { // else the run on screen changed since it was asked for
+        auto withGraph = std::make_shared<SegmentationOutput>(*run);
+        withGraph->graph = output.graph;
+        m_document->setRun(std::move(withGraph));
+    }
     emit graphRestored();
 }
 

@@ -162,7 +162,8 @@ signals:
     /// A result reached the document (after any question about hand edits).
     void segmentationApplied(quint64 jobId);
     void segmentationFailed(quint64 jobId, const QString& message);
-    /// The run on screen got back the W it was shown without (see CutStateCommand).
+    /// The background job recomputing a shown run's W (see CutStateCommand) finished: the run
+    /// has it back if it is still the one shown. Ends what segmentationStarted began.
     void graphRestored();
     /// Title, modified flag or project path changed.
     void titleChanged();

@@ -92,8 +92,7 @@ void SegmentationWorker::execute(std::shared_ptr<SegmentationEngine> engine, std
         QMetaObject::invokeMethod(this, [this, jobId] { emit jobCancelled(jobId); }, Qt::QueuedConnection);
         return;
     }
-    if (job == Job::Segmentation)
-        QMetaObject::invokeMethod(this, [this, jobId] { emit started(jobId); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, [this, jobId] { emit started(jobId); }, Qt::QueuedConnection);
     QElapsedTimer throttle;
     throttle.start();
     auto callback = [&](double fraction) {

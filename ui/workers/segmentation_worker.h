@@ -40,7 +40,7 @@ public:
     /// Queues a segmentation with these params; returns its job id (strictly increasing).
     std::uint64_t request(const SegmentationParams& params);
     /// Queues W alone for `params` (a run brought back by undo whose graph was freed): a job
-    /// like request()'s, newest wins, delivered by graphReady and announced by no `started`.
+    /// like request()'s (started, progress, newest wins), delivered by graphReady.
     std::uint64_t requestGraph(const SegmentationParams& params);
     /// Makes every queued or running job stale.
     void cancel();
