@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/features/windowed_rows.h"
 
+#include "core/fixed_order_sum.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -10,22 +12,6 @@ namespace motioncuts {
 namespace {
 
 constexpr double kConstantSpread = 1e-9; // standardiseColumns' default epsilon
-
-/// Sum in a fixed order (four interleaved partial sums): the same bits wherever x sits.
-double sumOf(const double* x, Eigen::Index n)
-{
-    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
-    Eigen::Index i = 0;
-    for (; i + 4 <= n; i += 4) {
-        a0 += x[i];
-        a1 += x[i + 1];
-        a2 += x[i + 2];
-        a3 += x[i + 3];
-    }
-    for (; i < n; ++i)
-        a0 += x[i];
-    return (a0 + a1) + (a2 + a3);
-}
 
 /// Population standard deviation about `mean`, in the same fixed order.
 double spreadOf(const double* x, Eigen::Index n, double mean)
@@ -68,7 +54,7 @@ WindowedRows::WindowedRows(const Eigen::MatrixXd& base, const std::vector<std::s
     std::vector<double> spread(columns, 0.0);
     forEachColumn(0, m_n, false, [&](Eigen::Index c, double* means, double* spreads) {
         for (const auto& [column, values] : {std::pair{c, means}, std::pair{m_d + c, spreads}}) {
-            const double mean = sumOf(values, m_n) / double(m_n);
+            const double mean = fixedOrderSum(values, m_n) / double(m_n);
             m_mean[std::size_t(column)] = mean;
             spread[std::size_t(column)] = spreadOf(values, m_n, mean);
         }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/fixed_order_sum.h"
+
 #include <algorithm>
 #include <cstddef>
 #include <utility>
@@ -10,22 +12,8 @@
 // that both give the same bits for the same cuts.
 namespace motioncuts::detail {
 
-/// Sum of v[0, count) in a fixed order: four accumulators, so that the sums are not one
-/// latency-bound chain.
-inline double rowSum(const float* v, int count)
-{
-    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
-    int o = 0;
-    for (; o + 4 <= count; o += 4) {
-        a0 += v[o];
-        a1 += v[o + 1];
-        a2 += v[o + 2];
-        a3 += v[o + 3];
-    }
-    for (; o < count; ++o)
-        a0 += v[o];
-    return (a0 + a1) + (a2 + a3);
-}
+/// The row sums contiguousNcutValue adds (see fixedOrderSum).
+inline double rowSum(const float* v, int count) { return fixedOrderSum(v, count); }
 
 /// Ncut of the contiguous segmentation `cuts` (validated by the caller) of an n-frame graph of
 /// bandwidth b. rowAt(i) is row i's upper band, or nullptr for a row whose whole band lies in

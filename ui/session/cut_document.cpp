@@ -43,15 +43,8 @@ void CutDocument::setRun(std::shared_ptr<const SegmentationOutput> run)
 
 std::shared_ptr<const SegmentationOutput> CutDocument::runWithoutGraph() const
 {
-    if (!m_runWithoutGraph && m_run) {
-        if (m_run->graph) {
-            auto copy = std::make_shared<SegmentationOutput>(*m_run);
-            copy->graph.reset();
-            m_runWithoutGraph = std::move(copy);
-        } else {
-            m_runWithoutGraph = m_run;
-        }
-    }
+    if (!m_runWithoutGraph)
+        m_runWithoutGraph = withoutGraph(m_run);
     return m_runWithoutGraph;
 }
 

@@ -34,16 +34,9 @@ CutStateCommand::~CutStateCommand()
 }
 
 CutStateCommand::KeptRun CutStateCommand::keep(const std::shared_ptr<const SegmentationOutput>& run,
-                                               std::shared_ptr<const SegmentationOutput> withoutGraph)
+                                               std::shared_ptr<const SegmentationOutput> copy)
 {
-    if (!run || !run->graph)
-        return {run, run};
-    if (!withoutGraph) {
-        auto copy = std::make_shared<SegmentationOutput>(*run);
-        copy->graph.reset();
-        withoutGraph = std::move(copy);
-    }
-    return {run, std::move(withoutGraph)};
+    return {run, copy ? std::move(copy) : withoutGraph(run)};
 }
 
 std::shared_ptr<const SegmentationOutput> CutStateCommand::restore(const KeptRun& kept)

@@ -53,9 +53,9 @@ private:
         std::weak_ptr<const SegmentationOutput> whole;
         std::shared_ptr<const SegmentationOutput> withoutGraph;
     };
-    /// `withoutGraph`: run's copy without W (CutDocument::runWithoutGraph), made here if null.
+    /// `copy`: run's copy without W if already made (CutDocument::runWithoutGraph).
     static KeptRun keep(const std::shared_ptr<const SegmentationOutput>& run,
-                        std::shared_ptr<const SegmentationOutput> withoutGraph = nullptr);
+                        std::shared_ptr<const SegmentationOutput> copy = nullptr);
     static std::shared_ptr<const SegmentationOutput> restore(const KeptRun& kept);
 
     CutDocument* m_document;

@@ -20,4 +20,14 @@ struct SegmentationOutput {
     std::vector<int> workingFrameNumbers;       ///< source frame number of each working frame
 };
 
+/// `run` without its W (`run` itself when it has none or is null): what an undo step keeps.
+inline std::shared_ptr<const SegmentationOutput> withoutGraph(const std::shared_ptr<const SegmentationOutput>& run)
+{
+    if (!run || !run->graph)
+        return run;
+    auto copy = std::make_shared<SegmentationOutput>(*run);
+    copy->graph.reset();
+    return copy;
+}
+
 } // namespace motioncuts
