@@ -117,12 +117,12 @@ int runSegment(const SegmentOptions& options, std::ostream& out, std::ostream& e
     const bool toStdout = options.outPath == "-";
     const SegmentationParams params = options.segmentation.params();
     {
-        // The file's text and the motion decoded from it (~0.6 bytes per byte of text) from
-        // huge pages too; unreadable paths are reported by ClipOptions::load.
+        // The motion decoded from the file's text (~0.6 bytes per byte of text; the text has a
+        // mapping of its own) from huge pages too; unreadable paths are reported by ClipOptions::load.
         std::error_code ec;
         const auto bytes = std::filesystem::file_size(options.clipPath, ec);
         if (!ec)
-            preferHugePages(std::size_t(bytes) * 2);
+            preferHugePages(std::size_t(bytes));
     }
     const auto clip = std::make_shared<const Clip>(options.clip.load(options.clipPath));
     preferHugePages(estimateSegmentationMemory(*clip, params, SimilarityUse::TurnedIntoGraph).totalBytes());

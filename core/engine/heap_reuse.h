@@ -26,4 +26,11 @@ inline constexpr std::size_t kKeptBlockBytes = std::size_t(256) << 20;
 /// glibc.
 void reuseFreedHeapMemory();
 
+/// Returns the pages of free blocks inside the heap to the system, keeping its free top (and
+/// the huge pages there) for the next allocations. For a one-shot run before it builds a W
+/// larger than kKeptBlockBytes: the feature stage's freed blocks (0.26 GB at an hour of
+/// capture) lie below small blocks still held, so W cannot grow into them and, never trimmed,
+/// they would stay resident beside it. A no-op without glibc.
+void releaseFreeHeapHoles();
+
 } // namespace motioncuts

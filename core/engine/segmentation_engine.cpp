@@ -382,6 +382,8 @@ std::shared_ptr<const BandedMatrix> SegmentationEngine::graphFor(Purpose purpose
     if (similarity && similarity->maxOffset() != band)
         similarity.reset(); // before the new one is allocated
     if (!similarity) {
+        if (m_caching == Caching::OneShot && graphBytes > kKeptBlockBytes)
+            releaseFreeHeapHoles(); // W cannot grow into them; their pages would stay resident
         FrameSimilarity computed = FrameSimilarity::compute(featureMatrix->values, band, {}, subRange(progress, 0.4, 0.9));
         m_cache->neighbourCurves[featuresKey] = {band, computed.neighbourSimilarity()};
         if (inPlace) // never two N x band matrices alive
@@ -439,7 +441,15 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
     SegmentationResult result;
     result.params = requested;
     try {
-        const auto featureMatrix = features(requested, subRange(progress, 0.0, 0.3));
+        const bool refining = isNcutMethod(requested.method) && requested.refineCuts
+                              && requested.featureSet == FeatureSet::Windowed;
+        const auto featureMatrix = features(requested, subRange(progress, 0.0, refining ? 0.2 : 0.3));
+        // The refinement's features right away (one order of stages for every caching): in a
+        // one-shot run they then take the blocks the first set's scratch left free; made after
+        // W is freed, they landed partly in holes whose pages had been returned before W
+        // (releaseFreeHeapHoles), faulting them back (+0.13 GB at the peak for an hour of capture).
+        if (refining)
+            featuresFor(Purpose::Refinement, requested, subRange(progress, 0.2, 0.3));
         const int n = featureMatrix->frameCount();
         const double fps = featureMatrix->fps;
         SegmentationParams& params = result.params;

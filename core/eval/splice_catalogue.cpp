@@ -16,7 +16,7 @@ SpliceCatalogue SpliceCatalogue::read(const std::string& path, const std::string
     return parse(TextFile::read(path), path, root);
 }
 
-SpliceCatalogue SpliceCatalogue::parse(const std::string& text, const std::string& path, const std::string& root)
+SpliceCatalogue SpliceCatalogue::parse(std::string_view text, const std::string& path, const std::string& root)
 {
     static constexpr std::array<std::string_view, 4> kHeader = {"clip", "skeleton", "behaviour", "reason"};
     CsvReader csv(text, path);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace motioncuts {
@@ -24,7 +25,7 @@ struct SpliceCatalogue {
     /// Throws ParseError naming the file and line for a bad header, a missing field or a
     /// listed file that does not exist under `root`.
     static SpliceCatalogue read(const std::string& path, const std::string& root);
-    static SpliceCatalogue parse(const std::string& text, const std::string& path, const std::string& root);
+    static SpliceCatalogue parse(std::string_view text, const std::string& path, const std::string& root);
 };
 
 } // namespace motioncuts

@@ -8,11 +8,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace motioncuts {
 
@@ -329,15 +331,32 @@ FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const 
         features = jointAngles(clip, rows, fps, progress);
         break;
     case FeatureSet::Windowed: {
-        const FeatureMatrix base = jointAngles(clip, rows, fps, progress);
-        WindowedRows windowed(base.values, base.names, fps, options.windowSeconds);
-        checkCancelled(progress, 0.9);
-        reduced = options.reducedEnergy > 0.0
-                  && projectInto(features, windowed, options.reducedEnergy, options.maxReducedDimension);
-        if (!reduced) {
-            features.values = windowed.materialise();
-            features.names = windowed.names();
+        // The result's memory first, below the base features and the kinematics' scratch, and
+        // nothing else that outlives them made while they live: freed, theirs then joins the
+        // heap's free top, which a one-shot run's W grows into (at an hour of capture 0.26 GB
+        // that stayed resident beside W, held below the 2 KB of the result's column names).
+        // Untouched columns cost no memory; a cap above 256 columns falls back to a fresh
+        // allocation.
+        const bool project = options.reducedEnergy > 0.0;
+        Eigen::MatrixXd storage;
+        if (project)
+            storage.resize(Eigen::Index(rows.size()), std::clamp(options.maxReducedDimension, 1, 256));
+        bool projected = false;
+        {
+            const FeatureMatrix base = jointAngles(clip, rows, fps, progress);
+            WindowedRows windowed(base.values, base.names, fps, options.windowSeconds);
+            checkCancelled(progress, 0.9);
+            std::optional<Eigen::MatrixXd> values;
+            if (project)
+                values = projectOnPrincipalAxes(windowed, options.reducedEnergy, options.maxReducedDimension,
+                                                std::move(storage));
+            projected = values.has_value();
+            features.values = projected ? std::move(*values) : windowed.materialise();
+            if (!projected)
+                features.names = windowed.names();
         }
+        if (projected)
+            features.names = componentNames(features.values.cols());
         reduced = true;
         break;
     }

@@ -6,6 +6,7 @@
 #include <Spectra/SymEigsSolver.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace motioncuts {
 
@@ -74,7 +75,8 @@ void MatrixCentredRows::fill(Eigen::Index first, Eigen::MatrixXf& block)
     block = (m_values.middleRows(first, block.rows()).rowwise() - m_mean).cast<float>();
 }
 
-std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& source, double energy, int maxDimension)
+std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& source, double energy, int maxDimension,
+                                                      Eigen::MatrixXd storage)
 {
     const Eigen::Index n = source.rows(), d = source.cols();
     if (n < 2 || d <= 1 || !(energy > 0.0))
@@ -109,7 +111,11 @@ std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& source, doubl
     keep = std::max(keep, 1);
     // The projection in float too: its relative error (~d u) is far below w's float storage.
     const Eigen::MatrixXf axes = eig.vectors.leftCols(keep).cast<float>();
-    Eigen::MatrixXd projected(n, keep);
+    Eigen::MatrixXd projected = std::move(storage);
+    if (projected.rows() == n && projected.cols() >= keep)
+        projected.conservativeResize(n, keep); // column-major: the leading columns, realloc'd in place
+    else
+        projected.resize(n, keep);
     for (Eigen::Index r0 = 0; r0 < n; r0 += kBlockRows) {
         block.resize(std::min(kBlockRows, n - r0), d);
         source.fill(r0, block);

@@ -39,7 +39,12 @@ private:
 ///
 /// Reads the rows twice (covariance, then projection) in blocks of kBlockRows: memory is the
 /// d x d covariance and one block, not a centred copy of the n x d matrix.
-std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& rows, double energy, int maxDimension);
+///
+/// `storage`, when it has n rows and at least as many columns as are kept, becomes the result
+/// (its leading columns, shrunk in place): a caller can allocate it before the temporaries the
+/// rows are made from, so that their memory, once freed, is not held below the result.
+std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& rows, double energy, int maxDimension,
+                                                      Eigen::MatrixXd storage = {});
 
 /// Rows per block of projectOnPrincipalAxes. Also the length of its float sums (see the bound
 /// derived in feature_extractor_test.cpp), so it is fixed, not tuned per machine.

@@ -67,7 +67,7 @@ std::string dofList(const Joint& bone)
 
 Motion AmcReader::readFile(const std::string& path, const Skeleton& skeleton, const AmcReadOptions& options)
 {
-    const std::string text = TextFile::read(path);
+    const TextFile text = TextFile::read(path);
     return parse(text, skeleton, path, options);
 }
 

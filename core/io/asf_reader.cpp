@@ -529,7 +529,7 @@ void AsfParser::build()
 
 Skeleton AsfReader::readFile(const std::string& path)
 {
-    const std::string text = TextFile::read(path);
+    const TextFile text = TextFile::read(path);
     return parse(text, path);
 }
 

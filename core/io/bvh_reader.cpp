@@ -448,7 +448,7 @@ void BvhParser::parseMotion(Motion& motion)
 
 Clip BvhReader::readFile(const std::string& path, const BvhReadOptions& options)
 {
-    const std::string text = TextFile::read(path);
+    const TextFile text = TextFile::read(path);
     Clip clip = parse(text, path, options);
     clip.motionPath = path;
     return clip;

@@ -384,7 +384,7 @@ GroundTruth GroundTruthReader::readCuts(const std::string& path)
 
 GroundTruth GroundTruthReader::read(const std::string& path, const std::string& trial)
 {
-    const std::string text = TextFile::read(path);
+    const TextFile text = TextFile::read(path);
     requireText(text, path);
     const Format format = sniff(text, path);
     if (format == Format::CutsCsv || format == Format::CutsJson)

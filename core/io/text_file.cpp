@@ -8,6 +8,9 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <system_error>
+
+#include <sys/mman.h>
 
 namespace motioncuts {
 
@@ -35,7 +38,18 @@ void TextFile::requireRegularFile(const std::string& path)
     }
 }
 
-std::string TextFile::read(const std::string& path)
+void TextFile::Unmap::operator()(char* bytes) const
+{
+    ::munmap(bytes, length);
+}
+
+TextFile::TextFile(std::unique_ptr<char, Unmap> bytes, std::size_t size)
+    : m_bytes(std::move(bytes))
+    , m_size(size)
+{
+}
+
+TextFile TextFile::read(const std::string& path)
 {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -51,13 +65,28 @@ std::string TextFile::read(const std::string& path)
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file)
         throw ParseError(path, 0, 0, std::string("cannot open file: ") + std::strerror(errno));
-    std::string bytes;
-    bytes.resize(size_t(size));
-    const size_t got = size ? std::fread(bytes.data(), 1, bytes.size(), file.get()) : 0;
-    if (got != bytes.size())
+    if (size == 0)
+        return TextFile(std::unique_ptr<char, Unmap>(nullptr, Unmap{}), 0);
+    // From 2 MB on, a whole number of 2 MB pages, which the kernel places on a 2 MB boundary
+    // and the hint backs with huge pages (as the heap's were): a fault per 2 MB, not per 4 KB.
+    // A smaller file would pay for zeroing a 2 MB page it mostly does not use.
+    constexpr std::size_t kHuge = std::size_t(2) << 20;
+    const bool huge = size >= kHuge;
+    const std::size_t length = huge ? (std::size_t(size) + kHuge - 1) / kHuge * kHuge : std::size_t(size);
+    void* mapped = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapped == MAP_FAILED)
+        throw ParseError(path, 0, 0,
+                         "cannot hold the file's " + std::to_string(size) + " bytes in memory: " + std::strerror(errno));
+#ifdef MADV_HUGEPAGE
+    if (huge)
+        (void)::madvise(mapped, length, MADV_HUGEPAGE);
+#endif
+    std::unique_ptr<char, Unmap> bytes(static_cast<char*>(mapped), Unmap{length});
+    const size_t got = std::fread(bytes.get(), 1, std::size_t(size), file.get());
+    if (got != size)
         throw ParseError(path, 0, 0,
                          "read " + std::to_string(got) + " of " + std::to_string(size) + " bytes (file changed or unreadable)");
-    return bytes;
+    return TextFile(std::move(bytes), std::size_t(size));
 }
 
 } // namespace motioncuts

@@ -42,12 +42,12 @@ void parseAmc(benchmark::State& state, const std::string& name)
     if (!haveData(state, amc))
         return;
     const Skeleton skeleton = AsfReader::readFile(asf);
-    const std::string text = TextFile::read(amc);
+    const TextFile text = TextFile::read(amc);
     for (auto _ : state) {
         Motion motion = AmcReader::parse(text, skeleton, amc);
         benchmark::DoNotOptimize(motion.values.data());
     }
-    state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(text.size()));
+    state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(text.text().size()));
 }
 
 void readAmcFile(benchmark::State& state, const std::string& name)
@@ -79,7 +79,7 @@ void readAsfFile(benchmark::State& state)
 }
 
 void parseBvhText(
-    benchmark::State& state, const std::string& text, const std::string& path, const BvhReadOptions& options)
+    benchmark::State& state, std::string_view text, const std::string& path, const BvhReadOptions& options)
 {
     for (auto _ : state) {
         Clip clip = BvhReader::parse(text, path, options);

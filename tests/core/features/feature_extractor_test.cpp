@@ -3,6 +3,7 @@
 // checked against a dense eigen-decomposition on seeded data, on both of its solver paths
 // (Lanczos for many columns, dense for few).
 #include "core/features/feature_extractor.h"
+#include "core/features/principal_axes.h"
 
 #include "core/io/demo_clip.h"
 
@@ -12,7 +13,9 @@
 #include <Eigen/QR>
 
 #include <cmath>
+#include <optional>
 #include <random>
+#include <utility>
 
 namespace motioncuts {
 namespace {
@@ -209,6 +212,28 @@ TEST(FeatureExtractorReduceDimension, ProjectionIsDeterministic)
     FeatureExtractor::reduceDimension(a, 0.99, 48);
     FeatureExtractor::reduceDimension(b, 0.99, 48);
     EXPECT_EQ(a.values, b.values);
+}
+
+TEST(FeatureExtractorReduceDimension, GivenStorageGivesTheSameProjection)
+{
+    // The windowed set hands the projection memory allocated ahead of its scratch: wider than
+    // needed (shrunk to the kept columns), too narrow or of another height (ignored).
+    Eigen::VectorXd spread(60);
+    for (int c = 0; c < 60; ++c)
+        spread[c] = std::exp(-0.08 * c);
+    const FeatureMatrix f = plantedData(700, spread, 21);
+    MatrixCentredRows rows(f.values);
+    const std::optional<Eigen::MatrixXd> fresh = projectOnPrincipalAxes(rows, 0.99, 48);
+    ASSERT_TRUE(fresh.has_value());
+    ASSERT_GT(fresh->cols(), 2);
+    ASSERT_LT(fresh->cols(), 48);
+    for (const auto& [height, width] : {std::pair{700, 48}, std::pair{700, int(fresh->cols())}, std::pair{700, 2},
+                                        std::pair{699, 48}}) {
+        Eigen::MatrixXd storage = Eigen::MatrixXd::Constant(height, width, 7.0);
+        const std::optional<Eigen::MatrixXd> given = projectOnPrincipalAxes(rows, 0.99, 48, std::move(storage));
+        ASSERT_TRUE(given.has_value());
+        EXPECT_EQ(*given, *fresh) << height << " x " << width;
+    }
 }
 
 /// Brute-force windowed features of `base`: mean and population spread of each column over

@@ -30,13 +30,27 @@ TEST(TextFile, ReadsTheWholeFileByteForByte)
 {
     TempDir dir;
     const std::string content("line 1\r\nline 2\n\xEF\xBB\xBFtail");
-    EXPECT_EQ(TextFile::read(dir.write("a.txt", content)), content);
+    EXPECT_EQ(TextFile::read(dir.write("a.txt", content)).text(), content);
+}
+
+TEST(TextFile, ReadsFilesAroundTheHugePageSizeByteForByte)
+{
+    // From 2 MB on the bytes sit in a mapping rounded up to whole 2 MB pages.
+    TempDir dir;
+    for (const std::size_t size : {(std::size_t(2) << 20) - 1, std::size_t(2) << 20, (std::size_t(2) << 20) + 1,
+                                   std::size_t(5) << 20}) {
+        std::string content(size, '\0');
+        for (std::size_t i = 0; i < size; ++i)
+            content[i] = char('a' + (i * 7919) % 26);
+        content.back() = '\n';
+        EXPECT_TRUE(TextFile::read(dir.write("big.txt", content)).text() == content) << size << " bytes";
+    }
 }
 
 TEST(TextFile, EmptyFileGivesEmptyText)
 {
     TempDir dir;
-    EXPECT_EQ(TextFile::read(dir.write("empty.txt", "")), "");
+    EXPECT_EQ(TextFile::read(dir.write("empty.txt", "")).text(), "");
 }
 
 TEST(TextFile, MissingFileNamesPath)
