@@ -444,12 +444,6 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
         const bool refining = isNcutMethod(requested.method) && requested.refineCuts
                               && requested.featureSet == FeatureSet::Windowed;
         const auto featureMatrix = features(requested, subRange(progress, 0.0, refining ? 0.2 : 0.3));
-        // The refinement's features right away (one order of stages for every caching): in a
-        // one-shot run they then take the blocks the first set's scratch left free; made after
-        // W is freed, they landed partly in holes whose pages had been returned before W
-        // (releaseFreeHeapHoles), faulting them back (+0.13 GB at the peak for an hour of capture).
-        if (refining)
-            featuresFor(Purpose::Refinement, requested, subRange(progress, 0.2, 0.3));
         const int n = featureMatrix->frameCount();
         const double fps = featureMatrix->fps;
         SegmentationParams& params = result.params;
@@ -472,6 +466,13 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
             if (params.autoSigma)
                 params.sigmaFrames = SuggestionOptions{}.sigmaSeconds.front() * fps;
         } else {
+            // The refinement's features before any W (one order of stages for every caching):
+            // in a one-shot run they then take the blocks the first set's scratch left free;
+            // made after W is freed, they landed partly in holes whose pages had been returned
+            // before W (releaseFreeHeapHoles), faulting them back (+0.13 GB at the peak for an
+            // hour of capture). A fixed K of 1 has no cuts to refine.
+            if (refining && (params.autoK || params.k > 1))
+                featuresFor(Purpose::Refinement, params, subRange(progress, 0.2, 0.3));
             if (params.autoSigma || params.autoK) {
                 // Room for fewer than two segments of the minimum duration: K is 1.
                 const bool roomForTwo = n / minSegmentFrames >= 2;
