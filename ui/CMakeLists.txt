@@ -38,6 +38,7 @@ add_library(motioncuts_ui STATIC
     views/skeleton_gl_widget.h views/skeleton_gl_widget.cpp
     views/skeleton_poses.h views/skeleton_poses.cpp
     views/timeline_widget.h views/timeline_widget.cpp
+    views/ruler_ticks.h views/ruler_ticks.cpp
     views/segment_list_model.h views/segment_list_model.cpp
     views/segment_list_view.h views/segment_list_view.cpp
     views/label_delegate.h views/label_delegate.cpp

@@ -2,8 +2,10 @@
 #include "ui/views/timeline_widget.h"
 
 #include "ui/views/cut_handle_drag.h"
+#include "ui/views/ruler_ticks.h"
 #include "ui/views/segment_palette.h"
 
+#include <QFontMetricsF>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -108,18 +110,12 @@ void TimelineWidget::paintEvent(QPaintEvent*)
     small.setPointSizeF(std::max(7.0, small.pointSizeF() * 0.85));
     p.setFont(small);
     const double seconds = (m_overlay.lastFrame - m_overlay.firstFrame + 1) / m_fps;
-    const double pixelsPerSecond = bar.width() / std::max(1e-9, seconds);
-    double step = 1.0;
-    for (double candidate : {1.0, 2.0, 5.0, 10.0, 15.0, 30.0, 60.0, 120.0, 300.0})
-        if ((step = candidate) * pixelsPerSecond >= 60.0)
-            break;
-    for (double t = 0.0; t <= seconds + 1e-9; t += step) {
-        const double x = bar.left() + t * pixelsPerSecond;
-        p.drawLine(QPointF(x, RulerHeight + 2), QPointF(x, RulerHeight + 6));
-        const int whole = int(std::lround(t));
-        const double left = std::clamp(x - 30.0, 0.0, width() - 60.0);
-        p.drawText(QRectF(left, 0, 60, RulerHeight), x - 30.0 < 0 ? Qt::AlignLeft | Qt::AlignVCenter : Qt::AlignCenter,
-                   QStringLiteral("%1:%2").arg(whole / 60).arg(whole % 60, 2, 10, QLatin1Char('0')));
+    const QFontMetricsF metrics(small);
+    const auto textWidth = [&metrics](const QString& text) { return metrics.horizontalAdvance(text); };
+    for (const RulerTicks::Tick& tick : RulerTicks::layout(seconds, bar.left(), bar.width(), width(), RulerHeight, textWidth)) {
+        p.drawLine(QPointF(tick.x, RulerHeight + 2), QPointF(tick.x, RulerHeight + 6));
+        if (!tick.label.isEmpty())
+            p.drawText(tick.label, Qt::AlignCenter | Qt::TextDontClip, tick.text);
     }
 
     // Segments in their label colours; the selected one drawn full strength, others softer.

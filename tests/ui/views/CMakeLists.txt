@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Tests of the view widgets (ui/similarity_plot, msg_heatmap, heatmap_image, colour_map,
-# orbit_camera, skeleton_view, skeleton_poses). The offscreen ones run under QT_QPA_PLATFORM=offscreen (set
+# orbit_camera, skeleton_view, skeleton_poses, ruler_ticks). The offscreen ones run under QT_QPA_PLATFORM=offscreen (set
 # by views_test_main.cpp); the OpenGL one runs under xvfb-run.
 motioncuts_add_test(motioncuts_views_test
   SOURCES
@@ -12,6 +12,7 @@ motioncuts_add_test(motioncuts_views_test
     msg_heatmap_test.cpp
     skeleton_view_message_test.cpp
     skeleton_poses_test.cpp
+    ruler_ticks_test.cpp
   LIBS motioncuts::ui Qt6::Test)
 
 # GL: a plain add_test, since gtest discovery would start the binary without a display.
