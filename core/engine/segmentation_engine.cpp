@@ -521,7 +521,7 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
                     // graph is built, so that the two are never held together.
                     const bool releaseW = m_caching == Caching::OneShot && W->memoryBytes() > kKeptBlockBytes;
                     FineGraph fineGraph;
-                    if (ncut && params.refineCuts && params.featureSet == FeatureSet::Windowed)
+                    if (refining)
                         fineGraph = [&](const ProgressCallback& fineProgress) {
                             if (releaseW)
                                 m_cache->graphs.erase(std::make_pair(featureKey(Purpose::Segmentation, params),
