@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 
 namespace motioncuts {
 
@@ -39,8 +38,8 @@ TextScanner::TextScanner(std::string_view text, const std::string& path, std::st
     , m_path(path)
     , m_separators(separators)
 {
-    if (const void* nul = std::memchr(text.data(), '\0', text.size())) {
-        const size_t at = size_t(static_cast<const char*>(nul) - text.data());
+    // find, not memchr: an empty file's text may have no bytes at all (a null data()).
+    if (const size_t at = text.find('\0'); at != std::string_view::npos) {
         const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n'));
         const size_t lineStart = text.rfind('\n', at == 0 ? 0 : at - 1);
         const size_t column = (lineStart == std::string_view::npos || at == 0) ? at + 1 : at - lineStart;
