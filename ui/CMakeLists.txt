@@ -85,5 +85,5 @@ target_compile_definitions(motioncuts_ui PRIVATE
     MOTIONCUTS_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     MOTIONCUTS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(motioncuts_ui
-    PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent motioncuts::core
+    PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::Concurrent motioncuts::core
     PRIVATE motioncuts::warnings)

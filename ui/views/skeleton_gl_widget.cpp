@@ -4,6 +4,9 @@
 #include "ui/views/segment_palette.h"
 
 #include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QPainter>
 #include <QWheelEvent>
 
@@ -24,15 +27,10 @@ constexpr float kGridSpacing = 0.5f; // metres
 glm::vec3 toVec(const QColor& c) { return {float(c.redF()), float(c.greenF()), float(c.blueF())}; }
 } // namespace
 
-SkeletonGlWidget::SkeletonGlWidget(QWidget* parent) : QOpenGLWidget(parent)
+SkeletonGlWidget::SkeletonGlWidget(QWidget* parent) : QWidget(parent)
 {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    format.setSamples(4);
-    setFormat(format);
     setFocusPolicy(Qt::WheelFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent); // the image covers every pixel
 }
 
 SkeletonGlWidget::~SkeletonGlWidget()
@@ -42,8 +40,9 @@ SkeletonGlWidget::~SkeletonGlWidget()
 
 void SkeletonGlWidget::releaseGl()
 {
-    if (!m_glReady || !context()) return;
-    makeCurrent();
+    if (!m_context || !m_context->makeCurrent(m_surface.get())) return;
+    m_multisampled.reset();
+    m_resolved.reset();
     m_gridVao.destroy();
     m_boneVao.destroy();
     m_jointVao.destroy();
@@ -53,8 +52,14 @@ void SkeletonGlWidget::releaseGl()
     m_lineProgram.removeAllShaders();
     m_boneProgram.removeAllShaders();
     m_jointProgram.removeAllShaders();
-    doneCurrent();
+    m_context->doneCurrent();
     m_glReady = false;
+}
+
+void SkeletonGlWidget::redraw()
+{
+    m_imageDirty = true;
+    update();
 }
 
 void SkeletonGlWidget::setPoses(std::shared_ptr<const SkeletonPoses> poses)
@@ -75,7 +80,7 @@ void SkeletonGlWidget::setPoses(std::shared_ptr<const SkeletonPoses> poses)
     }
     frameAll();
     m_gridDirty = m_poseDirty = true;
-    update();
+    redraw();
 }
 
 bool SkeletonGlWidget::hasPoses() const
@@ -102,7 +107,7 @@ void SkeletonGlWidget::frameAll()
     m_camera.setDistanceLimits(0.2f, std::max(50.0f, extent * 5.0f));
     m_camera.frame(centre, radius);
     if (hasPoses()) m_followOffset = m_camera.target() - rootAt(currentRow());
-    update();
+    redraw();
 }
 
 int SkeletonGlWidget::currentRow() const
@@ -122,7 +127,7 @@ void SkeletonGlWidget::setFrame(int frameNumber)
     m_frame = frameNumber;
     if (m_followRoot && hasPoses()) m_camera.setTarget(rootAt(currentRow()) + m_followOffset);
     m_poseDirty = true;
-    update();
+    redraw();
 }
 
 void SkeletonGlWidget::setOverlay(const SegmentOverlay& overlay)
@@ -130,7 +135,7 @@ void SkeletonGlWidget::setOverlay(const SegmentOverlay& overlay)
     m_overlay = overlay;
     m_hasOverlay = true;
     m_poseDirty = true;
-    update();
+    redraw();
 }
 
 void SkeletonGlWidget::setFollowRoot(bool follow)
@@ -139,7 +144,7 @@ void SkeletonGlWidget::setFollowRoot(bool follow)
     m_followRoot = follow;
     // Keep whatever offset the user has panned to; the target then moves with the root.
     if (follow && hasPoses()) m_followOffset = m_camera.target() - rootAt(currentRow());
-    update();
+    redraw();
 }
 
 bool SkeletonGlWidget::buildProgram(QOpenGLShaderProgram& program, const char* vert, const char* geom, const char* frag)
@@ -153,21 +158,36 @@ bool SkeletonGlWidget::buildProgram(QOpenGLShaderProgram& program, const char* v
     return ok;
 }
 
-void SkeletonGlWidget::initializeGL()
+bool SkeletonGlWidget::initializeGl()
 {
-    const QSurfaceFormat actual = context()->format();
-    if (actual.version() < qMakePair(3, 3)) {
-        emit openGlFailed(tr("the context is OpenGL %1.%2").arg(actual.majorVersion()).arg(actual.minorVersion()));
-        return;
-    }
-    if (!initializeOpenGLFunctions()) {
-        emit openGlFailed(tr("OpenGL 3.3 core functions could not be resolved"));
-        return;
-    }
+    if (m_glReady) return true;
+    if (m_glFailed) return false;
+    auto fail = [this](const QString& reason) {
+        m_glFailed = true;
+        emit openGlFailed(reason);
+        return false;
+    };
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    m_context = std::make_unique<QOpenGLContext>();
+    m_context->setFormat(format);
+    if (!m_context->create()) return fail(tr("no OpenGL context could be created"));
+    m_surface = std::make_unique<QOffscreenSurface>();
+    m_surface->setFormat(m_context->format());
+    m_surface->create();
+    if (!m_surface->isValid() || !m_context->makeCurrent(m_surface.get()))
+        return fail(tr("an OpenGL context could not be made current"));
+    const QSurfaceFormat actual = m_context->format();
+    if (actual.version() < qMakePair(3, 3))
+        return fail(tr("the context is OpenGL %1.%2").arg(actual.majorVersion()).arg(actual.minorVersion()));
+    if (!initializeOpenGLFunctions()) return fail(tr("OpenGL 3.3 core functions could not be resolved"));
     if (!buildProgram(m_lineProgram, "line.vert", nullptr, "line.frag")
         || !buildProgram(m_boneProgram, "line.vert", "thick_line.geom", "thick_line.frag")
-        || !buildProgram(m_jointProgram, "joint.vert", nullptr, "joint.frag"))
-        return;
+        || !buildProgram(m_jointProgram, "joint.vert", nullptr, "joint.frag")) {
+        m_glFailed = true; // buildProgram said why
+        return false;
+    }
 
     // Interleaved position + colour for lines; positions only for joints.
     auto setupColoured = [this](QOpenGLVertexArrayObject& vao, QOpenGLBuffer& buffer) {
@@ -195,9 +215,8 @@ void SkeletonGlWidget::initializeGL()
 
     m_glReady = true;
     m_gridDirty = m_poseDirty = true;
+    return true;
 }
-
-void SkeletonGlWidget::resizeGL(int, int) {}
 
 void SkeletonGlWidget::uploadGrid()
 {
@@ -252,11 +271,8 @@ void SkeletonGlWidget::uploadPose()
     m_poseDirty = false;
 }
 
-void SkeletonGlWidget::paintGL()
+void SkeletonGlWidget::drawScene(int w, int h, float dpr)
 {
-    if (!m_glReady) return;
-    const qreal dpr = devicePixelRatioF();
-    const int w = int(width() * dpr), h = int(height() * dpr);
     glViewport(0, 0, w, h);
     glClearColor(0.16f, 0.17f, 0.20f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -278,7 +294,7 @@ void SkeletonGlWidget::paintGL()
         m_boneProgram.bind();
         glUniformMatrix4fv(m_boneProgram.uniformLocation("u_viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
         glUniform2f(m_boneProgram.uniformLocation("u_viewport"), float(w), float(h));
-        glUniform1f(m_boneProgram.uniformLocation("u_width"), kBoneWidthPixels * float(dpr));
+        glUniform1f(m_boneProgram.uniformLocation("u_width"), kBoneWidthPixels * dpr);
         m_boneVao.bind();
         glDrawArrays(GL_LINES, 0, m_boneVertexCount);
         m_boneVao.release();
@@ -287,7 +303,7 @@ void SkeletonGlWidget::paintGL()
     if (m_jointCount > 0) {
         m_jointProgram.bind();
         glUniformMatrix4fv(m_jointProgram.uniformLocation("u_viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-        glUniform1f(m_jointProgram.uniformLocation("u_pointSize"), kJointSizePixels * float(dpr));
+        glUniform1f(m_jointProgram.uniformLocation("u_pointSize"), kJointSizePixels * dpr);
         glUniform3f(m_jointProgram.uniformLocation("u_colour"), kJointColour.r, kJointColour.g, kJointColour.b);
         m_jointVao.bind();
         glDrawArrays(GL_POINTS, 0, m_jointCount);
@@ -295,9 +311,64 @@ void SkeletonGlWidget::paintGL()
         m_jointProgram.release();
     }
     glDisable(GL_DEPTH_TEST);
+}
 
-    // Frame / time counter drawn with QPainter on top of the GL image.
+QSize SkeletonGlWidget::pixelSize() const
+{
+    const qreal dpr = devicePixelRatioF();
+    return {std::max(1, int(width() * dpr)), std::max(1, int(height() * dpr))};
+}
+
+void SkeletonGlWidget::renderImage()
+{
+    const QSize size = pixelSize();
+    if (!m_context->makeCurrent(m_surface.get())) {
+        emit openGlFailed(tr("the OpenGL context was lost"));
+        m_glFailed = true;
+        return;
+    }
+    if (!m_resolved || m_resolved->size() != size) {
+        QOpenGLFramebufferObjectFormat format;
+        format.setAttachment(QOpenGLFramebufferObject::Depth);
+        m_resolved = std::make_unique<QOpenGLFramebufferObject>(size, format);
+        format.setSamples(4);
+        m_multisampled = std::make_unique<QOpenGLFramebufferObject>(size, format);
+        if (!m_multisampled->isValid()) m_multisampled.reset(); // no multisampling: drawn into m_resolved
+        if (!m_resolved->isValid()) {
+            m_context->doneCurrent();
+            m_glFailed = true;
+            emit openGlFailed(tr("no %1 x %2 framebuffer object could be made").arg(size.width()).arg(size.height()));
+            return;
+        }
+    }
+    QOpenGLFramebufferObject* target = m_multisampled ? m_multisampled.get() : m_resolved.get();
+    target->bind();
+    drawScene(size.width(), size.height(), float(devicePixelRatioF()));
+    target->release();
+    if (m_multisampled) QOpenGLFramebufferObject::blitFramebuffer(m_resolved.get(), m_multisampled.get());
+    // Opaque: the shaders' alpha (edges of the thick lines) must not show what is behind the widget.
+    m_resolved->bind();
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    m_resolved->release();
+    m_image = m_resolved->toImage();
+    m_image.setDevicePixelRatio(devicePixelRatioF());
+    m_context->doneCurrent();
+    m_imageDirty = false;
+}
+
+void SkeletonGlWidget::paintEvent(QPaintEvent*)
+{
+    if ((m_imageDirty || m_image.size() != pixelSize()) && initializeGl()) renderImage();
     QPainter p(this);
+    if (m_image.isNull())
+        p.fillRect(rect(), QColor::fromRgbF(0.16f, 0.17f, 0.20f));
+    else
+        p.drawImage(QPointF(0, 0), m_image);
+
+    // Frame / time counter on top of the scene.
     p.setRenderHint(QPainter::TextAntialiasing);
     QString text;
     if (hasPoses()) {
@@ -312,6 +383,11 @@ void SkeletonGlWidget::paintGL()
     p.fillRect(box, QColor(0, 0, 0, 140));
     p.setPen(Qt::white);
     p.drawText(box, Qt::AlignCenter, text);
+}
+
+QImage SkeletonGlWidget::grabFramebuffer()
+{
+    return grab().toImage();
 }
 
 void SkeletonGlWidget::mousePressEvent(QMouseEvent* event)
@@ -334,13 +410,13 @@ void SkeletonGlWidget::mouseMoveEvent(QMouseEvent* event)
     } else {
         return;
     }
-    update();
+    redraw();
 }
 
 void SkeletonGlWidget::wheelEvent(QWheelEvent* event)
 {
     m_camera.zoom(std::pow(0.85f, float(event->angleDelta().y()) / 120.0f));
-    update();
+    redraw();
     event->accept();
 }
 

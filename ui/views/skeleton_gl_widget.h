@@ -5,23 +5,34 @@
 #include "ui/views/segment_overlay.h"
 #include "ui/views/skeleton_poses.h"
 
+#include <QImage>
 #include <QOpenGLBuffer>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
-#include <QOpenGLWidget>
+#include <QWidget>
 
 #include <climits>
 #include <memory>
 #include <vector>
 
+class QOffscreenSurface;
+class QOpenGLContext;
+class QOpenGLFramebufferObject;
+
 namespace motioncuts {
 
 /// The OpenGL 3.3 core renderer behind SkeletonView: bones as thick lines (geometry shader),
-/// joints as round points, a ground grid, an orbit camera, and a QPainter text overlay.
-/// Create it only after SkeletonView::probeOpenGl() succeeded: a QOpenGLWidget without a
-/// working GL makes the whole top-level window fail to compose. Positions are metres, Y up.
-class SkeletonGlWidget : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
+/// joints as round points, a ground grid, an orbit camera, and a text overlay. Positions are
+/// metres, Y up. Create it only after SkeletonView::probeOpenGl() succeeded.
+///
+/// A plain QWidget: the scene is drawn with its own context into a 4x multisampled
+/// framebuffer object only when it changed, read back once, and painted as an image. A
+/// QOpenGLWidget would make Qt compose the whole top-level window through OpenGL on every
+/// repaint of any view: under a software renderer (Mesa llvmpipe: VMs, remote desktops, CI)
+/// that made a sigma change stall the GUI thread 81-85 ms on 86_01 instead of 32-35 ms, even
+/// with nothing drawn in GL. The read-back is a small image (~1 MB) per changed frame.
+class SkeletonGlWidget : public QWidget, protected QOpenGLFunctions_3_3_Core {
     Q_OBJECT
 public:
     explicit SkeletonGlWidget(QWidget* parent = nullptr);
@@ -35,25 +46,32 @@ public:
     void setFollowRoot(bool follow);
     bool followRoot() const { return m_followRoot; }
     int frame() const { return m_frame; }
-    OrbitCamera& camera() { return m_camera; }
     const OrbitCamera& camera() const { return m_camera; }
     /// Frames the figure at the current frame (double-click does this too).
     void frameAll();
+    /// What the widget shows (the rendered scene and its text), at its device pixel ratio.
+    QImage grabFramebuffer();
 
 signals:
     /// GL turned out unusable after creation (version, profile or shader problem).
     void openGlFailed(const QString& reason);
 
 protected:
-    void initializeGL() override;
-    void resizeGL(int w, int h) override;
-    void paintGL() override;
+    void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
 
 private:
+    /// The scene changed: render it again at the next paint.
+    void redraw();
+    /// Creates the context, surface, shaders and buffers once; false (openGlFailed emitted) when GL is unusable.
+    bool initializeGl();
+    /// Renders the scene into the framebuffer object and reads it back into m_image.
+    void renderImage();
+    void drawScene(int w, int h, float dpr);
+    QSize pixelSize() const; ///< the widget in device pixels
     void uploadGrid();
     void uploadPose();
     void releaseGl();
@@ -75,6 +93,12 @@ private:
     float m_groundHeight = 0.0f;
     glm::vec3 m_boundsMin{-1.0f}, m_boundsMax{1.0f};
 
+    std::unique_ptr<QOpenGLContext> m_context;
+    std::unique_ptr<QOffscreenSurface> m_surface;
+    std::unique_ptr<QOpenGLFramebufferObject> m_multisampled, m_resolved;
+    QImage m_image;           ///< the last rendered scene
+    bool m_imageDirty = true; ///< the scene changed since m_image was rendered
+    bool m_glFailed = false;
     bool m_glReady = false;
     bool m_poseDirty = true;
     bool m_gridDirty = true;

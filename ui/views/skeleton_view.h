@@ -24,8 +24,8 @@ class SkeletonGlWidget;
 ///
 /// It is a plain QWidget holding the OpenGL 3.3 core renderer (SkeletonGlWidget) only when a
 /// probe context works; otherwise it holds a label "OpenGL 3.3 is not available: <reason>"
-/// and every setter still works (they are just not drawn). Creating a QOpenGLWidget without
-/// working GL would break composition of the whole main window, hence the probe.
+/// and every setter still works (they are just not drawn). The probe gives the message
+/// before any drawing is attempted.
 /// Setting MOTIONCUTS_DISABLE_OPENGL=1 in the environment, or forceOpenGlUnavailable(),
 /// takes the message path on purpose (tests, remote sessions).
 class SkeletonView : public QWidget {

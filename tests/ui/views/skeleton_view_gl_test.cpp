@@ -9,6 +9,10 @@
 
 #include <QApplication>
 #include <QTest>
+#include <QWheelEvent>
+#include <QWindow>
+
+#include <cmath>
 
 #include <glm/vec4.hpp>
 #include <gtest/gtest.h>
@@ -85,6 +89,49 @@ TEST(SkeletonViewGl, RendersTheSkeletonInItsSegmentColour)
     const QImage second = view.grabFramebuffer();
     EXPECT_EQ(countNear(second, green), 0);
     EXPECT_GT(countNear(second, motioncuts::SegmentPalette::colour(4)), 50);
+}
+
+// The view is drawn like any widget: the window around it stays a raster surface (a
+// QOpenGLWidget made Qt compose the whole window through OpenGL on every repaint, which under
+// a software renderer stalled the GUI thread ~50 ms per sigma change), and a real drag and a
+// wheel turn move the camera and change what is on screen.
+TEST(SkeletonViewGl, DragAndWheelMoveTheCameraInARasterWindow)
+{
+    requireOpenGl();
+    QWidget window;
+    auto* view = new SkeletonView(&window);
+    view->setGeometry(0, 0, 400, 400);
+    window.resize(400, 400);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    ASSERT_TRUE(view->openGlAvailable()) << view->unavailableMessage().toStdString();
+    view->setClip(motioncuts::test::syntheticClip(60, 1));
+    view->setFrame(10);
+    const QImage before = view->grabFramebuffer();
+    ASSERT_FALSE(before.isNull());
+    EXPECT_EQ(window.windowHandle()->surfaceType(), QSurface::RasterSurface);
+
+    QWidget* canvas = view->childAt(200, 200);
+    ASSERT_NE(canvas, nullptr);
+    const float yaw = view->camera()->yawDegrees(), pitch = view->camera()->pitchDegrees();
+    QTest::mousePress(canvas, Qt::LeftButton, {}, QPoint(200, 200));
+    for (int x = 210; x <= 260; x += 10)
+        QTest::mouseMove(canvas, QPoint(x, 190));
+    QTest::mouseRelease(canvas, Qt::LeftButton, {}, QPoint(260, 190));
+    // Half a degree per pixel: 60 px left to right turns the view by 30 degrees, 10 px up raises it 5.
+    EXPECT_NEAR(std::remainder(view->camera()->yawDegrees() - yaw + 30.0f, 360.0f), 0.0f, 1e-3f);
+    EXPECT_NEAR(view->camera()->pitchDegrees() - pitch, -5.0f, 1e-3f);
+    const QImage turned = view->grabFramebuffer();
+    EXPECT_NE(turned, before);
+
+    const float distance = view->camera()->distance();
+    const QPoint centre(200, 200);
+    QWheelEvent wheel(centre, canvas->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(canvas, &wheel);
+    EXPECT_NEAR(view->camera()->distance(), distance * 0.85f, 1e-4f * distance);
+    EXPECT_NE(view->grabFramebuffer(), turned);
+    EXPECT_EQ(window.windowHandle()->surfaceType(), QSurface::RasterSurface);
 }
 
 int main(int argc, char** argv)
