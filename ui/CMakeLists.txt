@@ -70,6 +70,7 @@ add_library(motioncuts_ui STATIC
     dialogs/library_export_dialog.h dialogs/library_export_dialog.cpp
 
     workers/newest_job.h
+    workers/background_pool.h workers/background_pool.cpp
     workers/background_release.h workers/background_release.cpp
     workers/segmentation_output.h
     workers/segmentation_worker.h workers/segmentation_worker.cpp

@@ -11,19 +11,20 @@
 #include "tests/support/shared_data.h"
 #include "tests/ui/editor_window_fixture.h"
 #include "tests/ui/recording_dialogs.h"
-#include "ui/workers/clip_load_worker.h"
-#include "ui/session/cut_document.h"
+#include "ui/dialogs/user_dialogs.h"
 #include "ui/panels/ground_truth_panel.h"
 #include "ui/panels/parameter_panel.h"
+#include "ui/session/cut_document.h"
+#include "ui/views/msg_heatmap.h"
 #include "ui/views/playback_controller.h"
-#include "ui/workers/segment_exporter.h"
 #include "ui/views/segment_list_model.h"
 #include "ui/views/segment_list_view.h"
-#include "ui/workers/segmentation_worker.h"
-#include "ui/views/msg_heatmap.h"
 #include "ui/views/similarity_plot.h"
 #include "ui/views/timeline_widget.h"
-#include "ui/dialogs/user_dialogs.h"
+#include "ui/workers/background_pool.h"
+#include "ui/workers/clip_load_worker.h"
+#include "ui/workers/segment_exporter.h"
+#include "ui/workers/segmentation_worker.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>
@@ -616,7 +617,7 @@ TEST_F(MainWindowTest, CtrlZBackToAnEarlierSigmaShowsItsGraphAgain)
         ASSERT_TRUE(waitForRun()) << "sigma " << sigma;
     }
     ASSERT_GE(window->session()->undoStack()->count(), 6);
-    QThreadPool::globalInstance()->waitForDone(); // replaced runs are freed off the GUI thread
+    backgroundPool()->waitForDone(); // replaced runs are freed off the GUI thread
     EXPECT_TRUE(firstGraph.expired()) << "an undo step kept the first run's W alive";
 
     window->activateWindow();

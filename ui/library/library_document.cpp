@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "ui/library/library_document.h"
 
+#include "core/io/clip_loader.h"
+#include "core/io/parse_error.h"
 #include "core/library/clip_library.h"
 #include "core/library/library_file.h"
 #include "core/library/library_updater.h"
-#include "core/io/clip_loader.h"
-#include "core/io/parse_error.h"
 #include "core/progress.h"
 #include "ui/session/cut_state.h"
 #include "ui/session/project_file.h"
+#include "ui/workers/background_pool.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -98,7 +99,7 @@ bool LibraryDocument::startExport(const LibraryExportOptions& options)
     m_cancelExport = std::make_shared<std::atomic<bool>>(false);
     auto cancel = m_cancelExport;
     const LibraryState state = m_state;
-    m_exportWatcher.setFuture(QtConcurrent::run([this, state, options, cancel] {
+    m_exportWatcher.setFuture(QtConcurrent::run(backgroundPool(), [this, state, options, cancel] {
         auto outcome = std::make_shared<ExportOutcome>();
         try {
             const auto entries = LibraryExporter::exportLibrary(state, options, [this, cancel](double fraction) {
@@ -190,7 +191,7 @@ void LibraryDocument::update()
         }, Qt::QueuedConnection);
     };
     const LibraryState previous = m_state;
-    m_watcher.setFuture(QtConcurrent::run([this, folder = fsPath(m_folder), previous, options, total] {
+    m_watcher.setFuture(QtConcurrent::run(backgroundPool(), [this, folder = fsPath(m_folder), previous, options, total] {
         auto update = std::make_shared<Update>();
         try {
             const ClipLibrary scanned = ClipLibrary::scan(folder);

@@ -3,6 +3,7 @@
 
 #include "core/graph/banded_matrix.h"
 #include "ui/views/segment_palette.h"
+#include "ui/workers/background_pool.h"
 #include "ui/workers/background_release.h"
 
 #include <QApplication>
@@ -92,7 +93,7 @@ void MsgHeatmap::rebuild()
     m_lastHoverRow = m_lastHoverColumn = -1;
     update();
     QPointer<MsgHeatmap> self(this);
-    (void)QtConcurrent::run([self, job, w = m_w, options] {
+    (void)QtConcurrent::run(backgroundPool(), [self, job, w = m_w, options] {
         HeatmapImage image = HeatmapImage::build(*w, options);
         QMetaObject::invokeMethod(qApp, [self, job, image = std::move(image)]() mutable {
             if (self)

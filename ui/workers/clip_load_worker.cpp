@@ -5,6 +5,7 @@
 #include "core/io/parse_error.h"
 #include "core/skeleton/clip.h"
 #include "ui/dialogs/error_dialog.h"
+#include "ui/workers/background_pool.h"
 
 #include <QFutureWatcher>
 #include <QtConcurrent/QtConcurrentRun>
@@ -60,7 +61,7 @@ ClipLoadWorker::~ClipLoadWorker()
 std::uint64_t ClipLoadWorker::load(const QString& amcPath, const QString& asfPath)
 {
     const std::uint64_t jobId = m_jobs.start();
-    QFuture<LoadOutcome> future = QtConcurrent::run(readClip, amcPath, asfPath);
+    QFuture<LoadOutcome> future = QtConcurrent::run(backgroundPool(), readClip, amcPath, asfPath);
     auto* watcher = new QFutureWatcher<LoadOutcome>(this);
     connect(watcher, &QFutureWatcher<LoadOutcome>::finished, this, [this, watcher, jobId, amcPath] {
         watcher->deleteLater();

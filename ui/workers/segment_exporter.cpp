@@ -5,6 +5,7 @@
 #include "core/io/atomic_file_set.h"
 #include "core/io/bvh_writer.h"
 #include "core/io/cuts_writer.h"
+#include "ui/workers/background_pool.h"
 
 #include <QDir>
 #include <QFile>
@@ -169,7 +170,7 @@ ExportReport SegmentExporter::run(const ExportRequest& request, const std::funct
 void SegmentExporter::start(const ExportRequest& request)
 {
     const std::uint64_t job = m_jobs.start();
-    m_watcher.setFuture(QtConcurrent::run([this, request, job] {
+    m_watcher.setFuture(QtConcurrent::run(backgroundPool(), [this, request, job] {
         return run(request, [this, job](int done, int total) {
             QMetaObject::invokeMethod(this, [this, done, total] { emit progress(done, total); }, Qt::QueuedConnection);
             return m_jobs.isCurrent(job); // cancel() or a destroyed exporter stops it

@@ -10,6 +10,7 @@
 #include "tests/ui/recording_dialogs.h"
 #include "ui/session/cut_document.h"
 #include "ui/session/project_file.h"
+#include "ui/workers/background_pool.h"
 #include "ui/workers/segmentation_output.h"
 
 #include <QFile>
@@ -122,7 +123,7 @@ TEST_F(EditorSessionTest, UndoStepsDoNotKeepTheGraphsOfTheirRunsAliveAndUndoBrin
         graphs.push_back(session.lastOutput()->graph);
     }
     ASSERT_EQ(session.undoStack()->count(), 6);
-    QThreadPool::globalInstance()->waitForDone(); // replaced runs are freed on pool threads
+    backgroundPool()->waitForDone(); // replaced runs are freed on pool threads
     int alive = 0;
     for (const auto& graph : graphs)
         alive += graph.expired() ? 0 : 1;

@@ -4,6 +4,7 @@
 #include "core/graph/banded_matrix.h"
 #include "mouse_helpers.h"
 #include "ui/views/segment_palette.h"
+#include "ui/workers/background_pool.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -158,7 +159,7 @@ TEST(MsgHeatmapLongGraph, TheGraphItReplacesIsFreedOffTheGuiThread)
     old.reset(); // the view is the only owner now
     ASSERT_EQ(freed, 0);
     view.setGraph(std::make_shared<BandedMatrix>(200, 20), frames);
-    QThreadPool::globalInstance()->waitForDone();
+    motioncuts::backgroundPool()->waitForDone();
     ASSERT_EQ(freed, 1);
     EXPECT_NE(freedOn, std::this_thread::get_id());
 }
