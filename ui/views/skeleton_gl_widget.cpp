@@ -158,6 +158,13 @@ bool SkeletonGlWidget::buildProgram(QOpenGLShaderProgram& program, const char* v
     return ok;
 }
 
+bool SkeletonGlWidget::rendersOnTheCpu(const QString& renderer)
+{
+    for (const char* name : {"llvmpipe", "softpipe", "software"})
+        if (renderer.contains(QLatin1String(name), Qt::CaseInsensitive)) return true;
+    return false;
+}
+
 bool SkeletonGlWidget::initializeGl()
 {
     if (m_glReady) return true;
@@ -182,6 +189,10 @@ bool SkeletonGlWidget::initializeGl()
     if (actual.version() < qMakePair(3, 3))
         return fail(tr("the context is OpenGL %1.%2").arg(actual.majorVersion()).arg(actual.minorVersion()));
     if (!initializeOpenGLFunctions()) return fail(tr("OpenGL 3.3 core functions could not be resolved"));
+    // A renderer on the CPU (Mesa's llvmpipe and softpipe: VMs, remote desktops, CI) spends
+    // most of a frame on 4x multisampling and its resolve (~20 of ~25 ms on 86_01), which a
+    // playing clip pays every frame: there the lines are drawn without it.
+    m_samples = rendersOnTheCpu(QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER)))) ? 0 : 4;
     if (!buildProgram(m_lineProgram, "line.vert", nullptr, "line.frag")
         || !buildProgram(m_boneProgram, "line.vert", "thick_line.geom", "thick_line.frag")
         || !buildProgram(m_jointProgram, "joint.vert", nullptr, "joint.frag")) {
@@ -331,9 +342,12 @@ void SkeletonGlWidget::renderImage()
         QOpenGLFramebufferObjectFormat format;
         format.setAttachment(QOpenGLFramebufferObject::Depth);
         m_resolved = std::make_unique<QOpenGLFramebufferObject>(size, format);
-        format.setSamples(4);
-        m_multisampled = std::make_unique<QOpenGLFramebufferObject>(size, format);
-        if (!m_multisampled->isValid()) m_multisampled.reset(); // no multisampling: drawn into m_resolved
+        m_multisampled.reset();
+        if (m_samples > 0) {
+            format.setSamples(m_samples);
+            m_multisampled = std::make_unique<QOpenGLFramebufferObject>(size, format);
+            if (!m_multisampled->isValid()) m_multisampled.reset(); // drawn straight into m_resolved
+        }
         if (!m_resolved->isValid()) {
             m_context->doneCurrent();
             m_glFailed = true;

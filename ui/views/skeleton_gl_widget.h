@@ -26,12 +26,13 @@ namespace motioncuts {
 /// joints as round points, a ground grid, an orbit camera, and a text overlay. Positions are
 /// metres, Y up. Create it only after SkeletonView::probeOpenGl() succeeded.
 ///
-/// A plain QWidget: the scene is drawn with its own context into a 4x multisampled
-/// framebuffer object only when it changed, read back once, and painted as an image. A
-/// QOpenGLWidget would make Qt compose the whole top-level window through OpenGL on every
-/// repaint of any view: under a software renderer (Mesa llvmpipe: VMs, remote desktops, CI)
-/// that made a sigma change stall the GUI thread 81-85 ms on 86_01 instead of 32-35 ms, even
-/// with nothing drawn in GL. The read-back is a small image (~1 MB) per changed frame.
+/// A plain QWidget: the scene is drawn with its own context into a framebuffer object (4x
+/// multisampled, but not on a software renderer) only when it changed, read back once, and
+/// painted as an image. A QOpenGLWidget would make Qt compose the whole top-level window
+/// through OpenGL on every repaint of any view: under a software renderer (Mesa llvmpipe:
+/// VMs, remote desktops, CI) that made a sigma change stall the GUI thread 81-85 ms on 86_01
+/// instead of 32-35 ms, even with nothing drawn in GL. The read-back is a small image (~1 MB)
+/// per changed frame.
 class SkeletonGlWidget : public QWidget, protected QOpenGLFunctions_3_3_Core {
     Q_OBJECT
 public:
@@ -51,6 +52,11 @@ public:
     void frameAll();
     /// What the widget shows (the rendered scene and its text), at its device pixel ratio.
     QImage grabFramebuffer();
+    /// Samples per pixel of the scene once GL is set up: 4, or 0 on a software renderer.
+    int samples() const { return m_samples; }
+    /// Whether a GL_RENDERER string names a renderer that runs on the CPU (Mesa's llvmpipe,
+    /// softpipe, "Software Rasterizer").
+    static bool rendersOnTheCpu(const QString& renderer);
 
 signals:
     /// GL turned out unusable after creation (version, profile or shader problem).
@@ -99,6 +105,7 @@ private:
     QImage m_image;           ///< the last rendered scene
     bool m_imageDirty = true; ///< the scene changed since m_image was rendered
     bool m_glFailed = false;
+    int m_samples = 4; ///< multisampling of the scene; none on a software renderer
     bool m_glReady = false;
     bool m_poseDirty = true;
     bool m_gridDirty = true;

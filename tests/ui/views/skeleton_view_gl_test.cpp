@@ -6,8 +6,12 @@
 #include "tests/support/shared_data.h"
 #include "ui/views/orbit_camera.h"
 #include "ui/views/segment_palette.h"
+#include "ui/views/skeleton_gl_widget.h"
 
 #include <QApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QTest>
 #include <QWheelEvent>
 #include <QWindow>
@@ -132,6 +136,44 @@ TEST(SkeletonViewGl, DragAndWheelMoveTheCameraInARasterWindow)
     EXPECT_NEAR(view->camera()->distance(), distance * 0.85f, 1e-4f * distance);
     EXPECT_NE(view->grabFramebuffer(), turned);
     EXPECT_EQ(window.windowHandle()->surfaceType(), QSurface::RasterSurface);
+}
+
+// Mesa's llvmpipe (xvfb-run's renderer) spends most of a frame on multisampling: a playing
+// clip there is drawn without it, and still drawn.
+TEST(SkeletonViewGl, ASoftwareRendererDrawsWithoutMultisampling)
+{
+    requireOpenGl();
+    QOpenGLContext context;
+    QOffscreenSurface surface;
+    ASSERT_TRUE(context.create());
+    surface.setFormat(context.format());
+    surface.create();
+    ASSERT_TRUE(context.makeCurrent(&surface));
+    const QString renderer = QString::fromLatin1(reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER)));
+    context.doneCurrent();
+
+    SkeletonView view;
+    view.resize(300, 300);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    view.setClip(motioncuts::test::syntheticClip(60, 1));
+    ASSERT_FALSE(view.grabFramebuffer().isNull());
+    auto* gl = view.findChild<motioncuts::SkeletonGlWidget*>();
+    ASSERT_NE(gl, nullptr);
+    EXPECT_EQ(gl->samples(), motioncuts::SkeletonGlWidget::rendersOnTheCpu(renderer) ? 0 : 4) << renderer.toStdString();
+    if (motioncuts::test::runningInCi()) { // xvfb-run there: Mesa's llvmpipe
+        EXPECT_EQ(gl->samples(), 0) << renderer.toStdString();
+    }
+}
+
+TEST(SkeletonGlWidget, KnowsTheRenderersThatRunOnTheCpu)
+{
+    using motioncuts::SkeletonGlWidget;
+    EXPECT_TRUE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("llvmpipe (LLVM 15.0.6, 256 bits)")));
+    EXPECT_TRUE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("softpipe")));
+    EXPECT_TRUE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("Mesa DRI Software Rasterizer")));
+    EXPECT_FALSE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("AMD Radeon RX 6600 (radeonsi, navi23, LLVM 15.0.6)")));
+    EXPECT_FALSE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("Mesa Intel(R) UHD Graphics 620 (KBL GT2)")));
 }
 
 int main(int argc, char** argv)
