@@ -98,9 +98,11 @@ TEST_F(AutosaveTimerTest, AContinuousStreamOfChangesIsWrittenWithinAnIntervalOfI
 
     ASSERT_GE(writtenAt.size(), 2) << "a stream of changes must not postpone the write";
     EXPECT_LT(writtenAt.front(), 2000) << "the issue's bound";
-    EXPECT_LT(writtenAt.front(), Interval.count() + 600) << "written one interval after the first change";
+    // 1 s of slack: under a full `ctest -j2` one of these writes once took longer than 0.6 s.
+    constexpr qint64 kSlack = 1000;
+    EXPECT_LT(writtenAt.front(), Interval.count() + kSlack) << "written one interval after the first change";
     for (int i = 1; i < writtenAt.size(); ++i)
-        EXPECT_LT(writtenAt[i] - writtenAt[i - 1], Interval.count() + 600) << "write " << i;
+        EXPECT_LT(writtenAt[i] - writtenAt[i - 1], Interval.count() + kSlack) << "write " << i;
     EXPECT_GT(editsAtWrite.back(), editsAtWrite.front()) << "each write has the state of its moment";
 
     // After the stream the last changes still reach the file.
