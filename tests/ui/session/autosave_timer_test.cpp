@@ -98,7 +98,7 @@ TEST_F(AutosaveTimerTest, AContinuousStreamOfChangesIsWrittenWithinAnIntervalOfI
 
     ASSERT_GE(writtenAt.size(), 2) << "a stream of changes must not postpone the write";
     EXPECT_LT(writtenAt.front(), 2000) << "the issue's bound";
-    // 1 s of slack: under a full `ctest -j2` one of these writes once took longer than 0.6 s.
+    // 1 s of slack: each write fsyncs twice, which a loaded machine can stretch past 0.6 s.
     constexpr qint64 kSlack = 1000;
     EXPECT_LT(writtenAt.front(), Interval.count() + kSlack) << "written one interval after the first change";
     for (int i = 1; i < writtenAt.size(); ++i)
