@@ -158,6 +158,14 @@ bool SkeletonGlWidget::buildProgram(QOpenGLShaderProgram& program, const char* v
     return ok;
 }
 
+QSurfaceFormat SkeletonGlWidget::requestedFormat()
+{
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    return format;
+}
+
 bool SkeletonGlWidget::rendersOnTheCpu(const QString& renderer)
 {
     for (const char* name : {"llvmpipe", "softpipe", "software"})
@@ -174,11 +182,8 @@ bool SkeletonGlWidget::initializeGl()
         emit openGlFailed(reason);
         return false;
     };
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
     m_context = std::make_unique<QOpenGLContext>();
-    m_context->setFormat(format);
+    m_context->setFormat(requestedFormat());
     if (!m_context->create()) return fail(tr("no OpenGL context could be created"));
     m_surface = std::make_unique<QOffscreenSurface>();
     m_surface->setFormat(m_context->format());

@@ -10,6 +10,7 @@
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
+#include <QSurfaceFormat>
 #include <QWidget>
 
 #include <climits>
@@ -54,6 +55,8 @@ public:
     QImage grabFramebuffer();
     /// Samples per pixel of the scene once GL is set up: 4, or 0 on a software renderer.
     int samples() const { return m_samples; }
+    /// The context it asks for (OpenGL 3.3 core); SkeletonView::probeOpenGl asks the same.
+    static QSurfaceFormat requestedFormat();
     /// Whether a GL_RENDERER string names a renderer that runs on the CPU (Mesa's llvmpipe,
     /// softpipe, "Software Rasterizer").
     static bool rendersOnTheCpu(const QString& renderer);

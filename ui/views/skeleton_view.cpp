@@ -45,11 +45,8 @@ SkeletonView::~SkeletonView() = default;
 
 QString SkeletonView::probeOpenGl()
 {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
     QOpenGLContext context;
-    context.setFormat(format);
+    context.setFormat(SkeletonGlWidget::requestedFormat());
     if (!context.create()) return tr("no OpenGL context could be created on this display");
     const QSurfaceFormat actual = context.format();
     if (actual.version() < qMakePair(3, 3))
