@@ -36,6 +36,8 @@ add_library(motioncuts_ui STATIC
     views/orbit_camera.h views/orbit_camera.cpp
     views/skeleton_view.h views/skeleton_view.cpp
     views/skeleton_gl_widget.h views/skeleton_gl_widget.cpp
+    views/skeleton_scene.h
+    views/skeleton_renderer.h views/skeleton_renderer.cpp
     views/skeleton_poses.h views/skeleton_poses.cpp
     views/timeline_widget.h views/timeline_widget.cpp
     views/ruler_ticks.h views/ruler_ticks.cpp

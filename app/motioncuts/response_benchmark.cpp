@@ -35,7 +35,10 @@ ResponseBenchmark::ResponseBenchmark(MainWindow* window, int repeats)
         const double ms = double(nowNs() - m_startNs) / 1e6;
         QTextStream out(stdout);
         if (m_sample < 0) {
-            out << "first run (features + graph, cold): " << QString::number(ms, 'f', 1) << " ms\n";
+            m_openStalls.stop();
+            out << "first run (features + graph, cold): " << QString::number(ms, 'f', 1)
+                << " ms; GUI thread's longest stall while opening " << QString::number(m_openStalls.longestStallMs(), 'f', 1)
+                << " ms (target < 50 ms)\n";
             m_stalls.start(); // the window's first paint and GL set-up are not what is measured
         } else {
             m_millis.push_back(ms);
@@ -54,6 +57,7 @@ ResponseBenchmark::ResponseBenchmark(MainWindow* window, int repeats)
         QCoreApplication::exit(1);
     });
     m_startNs = nowNs();
+    m_openStalls.start();
 }
 
 void ResponseBenchmark::next()

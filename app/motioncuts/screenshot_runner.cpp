@@ -4,6 +4,7 @@
 #include "ui/main_window.h"
 #include "ui/library/library_document.h"
 #include "ui/session/editor_session.h"
+#include "ui/views/skeleton_view.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -46,6 +47,7 @@ void ScreenshotRunner::captureAndQuit()
     if (m_done)
         return;
     m_done = true;
+    m_window->skeletonView()->finishRendering(); // drawn on its own thread
     m_window->repaint();
     const QPixmap pixmap = m_window->grab();
     const bool saved = pixmap.save(m_outputPath);

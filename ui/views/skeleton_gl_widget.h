@@ -4,13 +4,10 @@
 #include "ui/views/orbit_camera.h"
 #include "ui/views/segment_overlay.h"
 #include "ui/views/skeleton_poses.h"
+#include "ui/views/skeleton_scene.h"
 
 #include <QImage>
-#include <QOpenGLBuffer>
-#include <QOpenGLFunctions_3_3_Core>
-#include <QOpenGLShaderProgram>
-#include <QOpenGLVertexArrayObject>
-#include <QSurfaceFormat>
+#include <QThread>
 #include <QWidget>
 
 #include <climits>
@@ -18,23 +15,23 @@
 #include <vector>
 
 class QOffscreenSurface;
-class QOpenGLContext;
-class QOpenGLFramebufferObject;
 
 namespace motioncuts {
 
-/// The OpenGL 3.3 core renderer behind SkeletonView: bones as thick lines (geometry shader),
-/// joints as round points, a ground grid, an orbit camera, and a text overlay. Positions are
-/// metres, Y up. Create it only after SkeletonView::probeOpenGl() succeeded.
+class SkeletonRenderer;
+
+/// The 3D view behind SkeletonView: an orbit camera, the current frame's pose coloured by its
+/// segment, a ground grid and a text overlay. Positions are metres, Y up. Create it only after
+/// SkeletonView::probeOpenGl() succeeded.
 ///
-/// A plain QWidget: the scene is drawn with its own context into a framebuffer object (4x
-/// multisampled, but not on a software renderer) only when it changed, read back once, and
-/// painted as an image. A QOpenGLWidget would make Qt compose the whole top-level window
-/// through OpenGL on every repaint of any view: under a software renderer (Mesa llvmpipe:
-/// VMs, remote desktops, CI) that made a sigma change stall the GUI thread 81-85 ms on 86_01
-/// instead of 32-35 ms, even with nothing drawn in GL. The read-back is a small image (~1 MB)
-/// per changed frame.
-class SkeletonGlWidget : public QWidget, protected QOpenGLFunctions_3_3_Core {
+/// A plain QWidget: when its scene changes it hands a SkeletonScene to a SkeletonRenderer on a
+/// thread of its own and paints the newest image that comes back (one frame behind, ~1 MB).
+/// A QOpenGLWidget would make Qt compose the whole top-level window through OpenGL on every
+/// repaint of any view: under a software renderer (Mesa llvmpipe: VMs, remote desktops, CI)
+/// that made a sigma change stall the GUI thread 81-85 ms on 86_01 instead of 32-35 ms, even
+/// with nothing drawn in GL; and drawing on the GUI thread made opening a clip stall it
+/// 230 ms compiling shaders.
+class SkeletonGlWidget : public QWidget {
     Q_OBJECT
 public:
     explicit SkeletonGlWidget(QWidget* parent = nullptr);
@@ -51,15 +48,17 @@ public:
     const OrbitCamera& camera() const { return m_camera; }
     /// Frames the figure at the current frame (double-click does this too).
     void frameAll();
-    /// What the widget shows (the rendered scene and its text), at its device pixel ratio.
+    /// What the widget shows once the current scene is rendered (waits for it), at its
+    /// device pixel ratio: screenshots and tests.
     QImage grabFramebuffer();
-    /// Samples per pixel of the scene once GL is set up: 4, or 0 on a software renderer.
-    int samples() const { return m_samples; }
-    /// The context it asks for (OpenGL 3.3 core); SkeletonView::probeOpenGl asks the same.
-    static QSurfaceFormat requestedFormat();
-    /// Whether a GL_RENDERER string names a renderer that runs on the CPU (Mesa's llvmpipe,
-    /// softpipe, "Software Rasterizer").
-    static bool rendersOnTheCpu(const QString& renderer);
+    /// Renders the current scene now and shows it (waits for the renderer): a grab of the
+    /// window afterwards has the 3D view up to date.
+    void finishRendering();
+    /// Samples per pixel of the scene once GL is set up: 4, or 0 on a software renderer (-1 before).
+    int samples() const;
+    /// Where GL runs: a thread of its own, or the GUI thread on a platform whose contexts
+    /// cannot move between threads.
+    QThread* renderThread() const;
 
 signals:
     /// GL turned out unusable after creation (version, profile or shader problem).
@@ -73,21 +72,15 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
 
 private:
-    /// The scene changed: render it again at the next paint.
+    /// The scene changed: hand it to the renderer at the next paint.
     void redraw();
-    /// Creates the context, surface, shaders and buffers once; false (openGlFailed emitted) when GL is unusable.
-    bool initializeGl();
-    /// Renders the scene into the framebuffer object and reads it back into m_image.
-    void renderImage();
-    void drawScene(int w, int h, float dpr);
+    /// The scene as it is now, for the renderer.
+    SkeletonScene scene();
+    void showImage(const QImage& image, quint64 serial);
     QSize pixelSize() const; ///< the widget in device pixels
-    void uploadGrid();
-    void uploadPose();
-    void releaseGl();
+    std::shared_ptr<const std::vector<float>> gridLines() const;
     int currentRow() const;
     glm::vec3 rootAt(int row) const;
-    bool buildProgram(QOpenGLShaderProgram& program, const char* vert, const char* geom, const char* frag);
-
     bool hasPoses() const;
 
     std::shared_ptr<const SkeletonPoses> m_poses;
@@ -101,23 +94,16 @@ private:
     OrbitCamera m_camera;
     float m_groundHeight = 0.0f;
     glm::vec3 m_boundsMin{-1.0f}, m_boundsMax{1.0f};
+    std::shared_ptr<const std::vector<float>> m_grid;
 
-    std::unique_ptr<QOpenGLContext> m_context;
-    std::unique_ptr<QOffscreenSurface> m_surface;
-    std::unique_ptr<QOpenGLFramebufferObject> m_multisampled, m_resolved;
-    QImage m_image;           ///< the last rendered scene
-    bool m_imageDirty = true; ///< the scene changed since m_image was rendered
+    std::unique_ptr<QOffscreenSurface> m_surface; ///< made on the GUI thread, used by the renderer's
+    QThread m_renderThread;
+    SkeletonRenderer* m_renderer = nullptr; ///< lives on m_renderThread
+    bool m_sceneDirty = true;  ///< the scene changed since it was last handed over
+    quint64 m_submitted = 0;   ///< serial of the last scene handed over
+    quint64 m_shownSerial = 0; ///< serial of m_image
+    QImage m_image;            ///< the newest rendered scene
     bool m_glFailed = false;
-    int m_samples = 4; ///< multisampling of the scene; none on a software renderer
-    bool m_glReady = false;
-    bool m_poseDirty = true;
-    bool m_gridDirty = true;
-    QOpenGLShaderProgram m_lineProgram, m_boneProgram, m_jointProgram;
-    QOpenGLVertexArrayObject m_gridVao, m_boneVao, m_jointVao;
-    QOpenGLBuffer m_gridBuffer{QOpenGLBuffer::VertexBuffer};
-    QOpenGLBuffer m_boneBuffer{QOpenGLBuffer::VertexBuffer};
-    QOpenGLBuffer m_jointBuffer{QOpenGLBuffer::VertexBuffer};
-    int m_gridVertexCount = 0, m_boneVertexCount = 0, m_jointCount = 0;
 
     QPoint m_lastMouse;
 };

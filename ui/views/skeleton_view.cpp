@@ -3,6 +3,7 @@
 
 #include "core/skeleton/clip.h"
 #include "ui/views/skeleton_gl_widget.h"
+#include "ui/views/skeleton_renderer.h"
 
 #include <QLabel>
 #include <QOffscreenSurface>
@@ -46,7 +47,7 @@ SkeletonView::~SkeletonView() = default;
 QString SkeletonView::probeOpenGl()
 {
     QOpenGLContext context;
-    context.setFormat(SkeletonGlWidget::requestedFormat());
+    context.setFormat(SkeletonRenderer::requestedFormat());
     if (!context.create()) return tr("no OpenGL context could be created on this display");
     const QSurfaceFormat actual = context.format();
     if (actual.version() < qMakePair(3, 3))
@@ -113,6 +114,11 @@ void SkeletonView::setFollowRoot(bool follow)
 const OrbitCamera* SkeletonView::camera() const
 {
     return m_gl ? &m_gl->camera() : nullptr;
+}
+
+void SkeletonView::finishRendering()
+{
+    if (m_gl) m_gl->finishRendering();
 }
 
 QImage SkeletonView::grabFramebuffer()

@@ -48,8 +48,11 @@ public:
     QString unavailableMessage() const { return m_message; }
     /// The 3D view's camera (for tests and saved views); null without GL.
     const OrbitCamera* camera() const;
-    /// The rendered frame (GL path), or a null image without GL.
+    /// The rendered frame (GL path; waits for the renderer), or a null image without GL.
     QImage grabFramebuffer();
+    /// Waits until the 3D view shows the current frame (it is drawn on a thread of its own):
+    /// before grabbing the window for a screenshot.
+    void finishRendering();
 
     /// Empty when an OpenGL 3.3 core context can be created and made current, else why not.
     static QString probeOpenGl();

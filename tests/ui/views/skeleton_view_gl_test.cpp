@@ -7,12 +7,14 @@
 #include "ui/views/orbit_camera.h"
 #include "ui/views/segment_palette.h"
 #include "ui/views/skeleton_gl_widget.h"
+#include "ui/views/skeleton_renderer.h"
 
 #include <QApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QTest>
+#include <QThread>
 #include <QWheelEvent>
 #include <QWindow>
 
@@ -138,6 +140,38 @@ TEST(SkeletonViewGl, DragAndWheelMoveTheCameraInARasterWindow)
     EXPECT_EQ(window.windowHandle()->surfaceType(), QSurface::RasterSurface);
 }
 
+// GL work happens on the renderer's thread: a drag changes what the widget paints once the
+// new image arrives, without anyone waiting for it (the GUI thread only hands scenes over).
+TEST(SkeletonViewGl, ImagesArriveFromTheRendererThread)
+{
+    requireOpenGl();
+    if (!QOpenGLContext::supportsThreadedOpenGL()) {
+        // CI's xvfb-run (Mesa, GLX) supports it: there the thread is required.
+        ASSERT_FALSE(motioncuts::test::runningInCi()) << "this platform cannot render on a thread";
+        GTEST_SKIP() << "this platform's GL contexts cannot move between threads";
+    }
+    SkeletonView view;
+    view.resize(300, 300);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    view.setClip(motioncuts::test::syntheticClip(60, 1));
+    auto* gl = view.findChild<motioncuts::SkeletonGlWidget*>();
+    ASSERT_NE(gl, nullptr);
+    // GL is set up by itself, on a thread other than this one.
+    QTRY_VERIFY_WITH_TIMEOUT(gl->samples() >= 0, 10000);
+    EXPECT_NE(gl->renderThread(), QThread::currentThread());
+    gl->finishRendering(); // nothing in flight: what is painted stays until something changes
+    const QImage before = gl->grab().toImage();
+    QTest::qWait(50);
+    ASSERT_EQ(gl->grab().toImage(), before);
+
+    QTest::mousePress(gl, Qt::LeftButton, {}, QPoint(150, 150));
+    QTest::mouseMove(gl, QPoint(200, 150));
+    QTest::mouseRelease(gl, Qt::LeftButton, {}, QPoint(200, 150));
+    EXPECT_EQ(gl->grab().toImage(), before) << "the GUI thread drew the new view itself";
+    QTRY_VERIFY_WITH_TIMEOUT(gl->grab().toImage() != before, 10000);
+}
+
 // Mesa's llvmpipe (xvfb-run's renderer) spends most of a frame on multisampling: a playing
 // clip there is drawn without it, and still drawn.
 TEST(SkeletonViewGl, ASoftwareRendererDrawsWithoutMultisampling)
@@ -160,20 +194,20 @@ TEST(SkeletonViewGl, ASoftwareRendererDrawsWithoutMultisampling)
     ASSERT_FALSE(view.grabFramebuffer().isNull());
     auto* gl = view.findChild<motioncuts::SkeletonGlWidget*>();
     ASSERT_NE(gl, nullptr);
-    EXPECT_EQ(gl->samples(), motioncuts::SkeletonGlWidget::rendersOnTheCpu(renderer) ? 0 : 4) << renderer.toStdString();
+    EXPECT_EQ(gl->samples(), motioncuts::SkeletonRenderer::rendersOnTheCpu(renderer) ? 0 : 4) << renderer.toStdString();
     if (motioncuts::test::runningInCi()) { // xvfb-run there: Mesa's llvmpipe
         EXPECT_EQ(gl->samples(), 0) << renderer.toStdString();
     }
 }
 
-TEST(SkeletonGlWidget, KnowsTheRenderersThatRunOnTheCpu)
+TEST(SkeletonRenderer, KnowsTheRenderersThatRunOnTheCpu)
 {
-    using motioncuts::SkeletonGlWidget;
-    EXPECT_TRUE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("llvmpipe (LLVM 15.0.6, 256 bits)")));
-    EXPECT_TRUE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("softpipe")));
-    EXPECT_TRUE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("Mesa DRI Software Rasterizer")));
-    EXPECT_FALSE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("AMD Radeon RX 6600 (radeonsi, navi23, LLVM 15.0.6)")));
-    EXPECT_FALSE(SkeletonGlWidget::rendersOnTheCpu(QStringLiteral("Mesa Intel(R) UHD Graphics 620 (KBL GT2)")));
+    using motioncuts::SkeletonRenderer;
+    EXPECT_TRUE(SkeletonRenderer::rendersOnTheCpu(QStringLiteral("llvmpipe (LLVM 15.0.6, 256 bits)")));
+    EXPECT_TRUE(SkeletonRenderer::rendersOnTheCpu(QStringLiteral("softpipe")));
+    EXPECT_TRUE(SkeletonRenderer::rendersOnTheCpu(QStringLiteral("Mesa DRI Software Rasterizer")));
+    EXPECT_FALSE(SkeletonRenderer::rendersOnTheCpu(QStringLiteral("AMD Radeon RX 6600 (radeonsi, navi23, LLVM 15.0.6)")));
+    EXPECT_FALSE(SkeletonRenderer::rendersOnTheCpu(QStringLiteral("Mesa Intel(R) UHD Graphics 620 (KBL GT2)")));
 }
 
 int main(int argc, char** argv)
