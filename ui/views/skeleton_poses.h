@@ -19,7 +19,10 @@ namespace motioncuts {
 class SkeletonPoses {
 public:
     /// Frames up to this many are all visited for the bounds; longer clips are sampled evenly.
-    static constexpr int kBoundsFrames = 10000;
+    /// The bounds are made on the GUI thread when a clip opens, at ~4 us a frame: 10,000
+    /// frames stalled it 42-52 ms on an hour of capture, 2,000 take a fifth of that, and the
+    /// grid and floor they place do not need every frame (one every 2.3 at 86_01's 4,579).
+    static constexpr int kBoundsFrames = 2000;
 
     /// Throws std::invalid_argument on a null clip or a skeleton ForwardKinematics refuses.
     explicit SkeletonPoses(std::shared_ptr<const Clip> clip);
