@@ -24,6 +24,7 @@ fi
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
     -DMOTIONCUTS_BUILD_UI=OFF -DMOTIONCUTS_BUILD_BENCHMARKS=OFF -DMOTIONCUTS_BUILD_FUZZERS=ON >"$build.configure.log" 2>&1 \
     || { cat "$build.configure.log" >&2; exit 2; }
