@@ -12,7 +12,9 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 # Found after Python, pybind11 uses that interpreter (its FindPython mode).
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
-pybind11_add_module(motioncuts_python MODULE motioncuts_module.cpp)
+# NO_EXTRAS: in a Release build pybind11 would add GCC's -flto, whose objects lld (the linker
+# chosen above) cannot read: the module then linked without PyInit_motioncuts.
+pybind11_add_module(motioncuts_python MODULE NO_EXTRAS motioncuts_module.cpp)
 target_link_libraries(motioncuts_python PRIVATE motioncuts::core motioncuts::warnings)
 # `import motioncuts` with PYTHONPATH=<build>/python (the editor's target is `motioncuts`).
 set(MOTIONCUTS_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
