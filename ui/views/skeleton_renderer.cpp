@@ -87,11 +87,11 @@ void SkeletonRenderer::submit(SkeletonScene scene)
 
 QImage SkeletonRenderer::renderNow(SkeletonScene scene)
 {
-    Q_ASSERT(thread() != QThread::currentThread());
     {
         std::lock_guard lock(m_pendingMutex);
         m_pending.reset(); // older than `scene`
     }
+    if (thread() == QThread::currentThread()) return render(scene); // not moved to a thread
     QImage image;
     QMetaObject::invokeMethod(this, [&] { image = render(scene); }, Qt::BlockingQueuedConnection);
     return image;

@@ -33,8 +33,9 @@ public:
     /// Renders `scene` soon on the renderer's thread; a newer scene replaces one not yet
     /// started, so a burst of changes costs one frame. rendered() gives the image.
     void submit(SkeletonScene scene);
-    /// Renders `scene` now and waits for it (screenshots, tests); the renderer must be on
-    /// another thread, which runs its event loop. Null when GL failed.
+    /// Renders `scene` now and waits for it (screenshots, tests): on the renderer's thread,
+    /// which must run its event loop, or right here when it was never moved to one. Null
+    /// when GL failed.
     QImage renderNow(SkeletonScene scene);
 
     /// Samples per pixel once GL is set up: 4, or 0 on a software renderer (-1 before).

@@ -18,7 +18,9 @@
 #include <QWheelEvent>
 #include <QWindow>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/vec4.hpp>
 #include <gtest/gtest.h>
@@ -198,6 +200,74 @@ TEST(SkeletonViewGl, ASoftwareRendererDrawsWithoutMultisampling)
     if (motioncuts::test::runningInCi()) { // xvfb-run there: Mesa's llvmpipe
         EXPECT_EQ(gl->samples(), 0) << renderer.toStdString();
     }
+}
+
+namespace {
+/// A red bone across the middle of a 64 x 48 image and a joint above its centre (pixel 32, 12),
+/// in clip space.
+motioncuts::SkeletonScene boneAcrossTheMiddle(quint64 serial)
+{
+    motioncuts::SkeletonScene scene;
+    scene.pixels = QSize(64, 48);
+    scene.bones = {-0.8f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.8f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f};
+    scene.joints = {0.0f, 0.5f, 0.0f};
+    scene.serial = serial;
+    return scene;
+}
+
+bool isJoint(QColor c) // (0.95, 0.95, 0.95), rounded either way
+{
+    return std::abs(c.red() - 242) <= 1 && std::abs(c.green() - 242) <= 1 && std::abs(c.blue() - 242) <= 1;
+}
+} // namespace
+
+// The renderer on its own: where the scene puts things, whichever thread it lives on.
+TEST(SkeletonRenderer, DrawsTheSceneOnTheCallingThreadWhenNeverMoved)
+{
+    requireOpenGl();
+    QOffscreenSurface surface;
+    surface.setFormat(motioncuts::SkeletonRenderer::requestedFormat());
+    surface.create();
+    motioncuts::SkeletonRenderer renderer(&surface);
+    const QImage image = renderer.renderNow(boneAcrossTheMiddle(1));
+    ASSERT_EQ(image.size(), QSize(64, 48));
+    EXPECT_TRUE(isJoint(image.pixelColor(32, 12))) << "the joint";
+    const QColor bone = image.pixelColor(12, 24);
+    EXPECT_GT(bone.red(), 200) << "the bone";
+    EXPECT_LT(bone.green(), 60);
+    EXPECT_TRUE(isBackgroundOrGrid(image.pixelColor(32, 40))) << "nothing below the bone";
+    EXPECT_GE(renderer.samples(), 0);
+}
+
+TEST(SkeletonRenderer, OnItsThreadTheNewestSubmittedSceneComesLast)
+{
+    requireOpenGl();
+    if (!QOpenGLContext::supportsThreadedOpenGL()) GTEST_SKIP() << "contexts cannot move between threads here";
+    QOffscreenSurface surface;
+    surface.setFormat(motioncuts::SkeletonRenderer::requestedFormat());
+    surface.create();
+    QThread thread;
+    auto* renderer = new motioncuts::SkeletonRenderer(&surface);
+    renderer->moveToThread(&thread);
+    thread.start();
+    std::vector<quint64> serials;
+    QObject::connect(renderer, &motioncuts::SkeletonRenderer::rendered, renderer,
+                     [&serials](const QImage& image, quint64 serial) {
+                         EXPECT_EQ(image.size(), QSize(64, 48));
+                         serials.push_back(serial);
+                     }, Qt::DirectConnection); // on the renderer's thread; read after it stops
+    for (quint64 serial = 1; serial <= 20; ++serial)
+        renderer->submit(boneAcrossTheMiddle(serial));
+    const QImage now = renderer->renderNow(boneAcrossTheMiddle(21)); // behind every submitted scene
+    EXPECT_TRUE(isJoint(now.pixelColor(32, 12)));
+    QMetaObject::invokeMethod(renderer, [renderer] { delete renderer; }, Qt::BlockingQueuedConnection);
+    thread.quit();
+    thread.wait();
+    // A burst of scenes costs a frame or two (the first, while GL is set up, then the newest),
+    // not one each (20); they come in order, and renderNow() answers without emitting.
+    EXPECT_LT(serials.size(), 10u);
+    EXPECT_TRUE(std::is_sorted(serials.begin(), serials.end()));
+    EXPECT_EQ(std::count(serials.begin(), serials.end(), 21u), 0);
 }
 
 TEST(SkeletonRenderer, KnowsTheRenderersThatRunOnTheCpu)
