@@ -237,10 +237,9 @@ void SkeletonGlWidget::paintEvent(QPaintEvent*)
         m_sceneDirty = false;
     }
     QPainter p(this);
-    if (m_image.isNull())
-        p.fillRect(rect(), QColor::fromRgbF(0.16f, 0.17f, 0.20f));
-    else
-        p.drawImage(QPointF(0, 0), m_image);
+    // Until the image of a new size comes, the old one may not cover the widget (opaque paint).
+    if (m_image.isNull() || m_image.size() != pixelSize()) p.fillRect(rect(), QColor::fromRgbF(0.16f, 0.17f, 0.20f));
+    if (!m_image.isNull()) p.drawImage(QPointF(0, 0), m_image);
 
     // Frame / time counter on top of the scene.
     p.setRenderHint(QPainter::TextAntialiasing);
