@@ -231,8 +231,9 @@ QThread* SkeletonGlWidget::renderThread() const
 
 void SkeletonGlWidget::paintEvent(QPaintEvent*)
 {
-    // A resize needs an image of the new size: the old one is shown until it comes.
-    if (!m_glFailed && (m_sceneDirty || m_image.size() != pixelSize()) && m_submitted == m_shownSerial) {
+    // A resize needs an image of the new size: the old one is shown until it comes. Scenes
+    // handed over while a frame is drawn replace each other in the renderer.
+    if (!m_glFailed && (m_sceneDirty || m_image.size() != pixelSize())) {
         m_renderer->submit(scene());
         m_sceneDirty = false;
     }
