@@ -91,14 +91,26 @@ std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& source, doubl
     Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
     Eigen::MatrixXf blockCovariance(d, d);
     Eigen::MatrixXf block;
+    // Only every step-th row enters the covariance (CentredRows::covarianceStep), rows
+    // 0, step, 2 step...; the clamp keeps at least two.
+    const Eigen::Index step = std::clamp<Eigen::Index>(source.covarianceStep(), 1, n - 1);
+    Eigen::Index used = 0;
+    Eigen::MatrixXf sampled;
     for (Eigen::Index r0 = 0; r0 < n; r0 += kBlockRows) {
         block.resize(std::min(kBlockRows, n - r0), d);
         source.fill(r0, block);
+        const Eigen::Index offset = (step - r0 % step) % step; // the block's first sampled row
+        if (offset >= block.rows())
+            continue;
+        const Eigen::Index count = (block.rows() - 1 - offset) / step + 1;
+        if (step > 1)
+            sampled = block(Eigen::seqN(offset, count, step), Eigen::all);
         blockCovariance.setZero();
-        blockCovariance.selfadjointView<Eigen::Lower>().rankUpdate(block.transpose());
+        blockCovariance.selfadjointView<Eigen::Lower>().rankUpdate((step > 1 ? sampled : block).transpose());
         covariance.triangularView<Eigen::Lower>() += blockCovariance.cast<double>();
+        used += count;
     }
-    covariance.triangularView<Eigen::Lower>() *= 1.0 / double(n - 1);
+    covariance.triangularView<Eigen::Lower>() *= 1.0 / double(used - 1);
     // The energy is the trace (the sum of all eigenvalues), so only the leading axes are needed.
     const double total = covariance.trace();
     if (!(total > 0.0))

@@ -18,6 +18,10 @@ public:
     /// Rows [first, first + block.rows()) into `block` (already sized block.rows() x cols()).
     /// Each pass asks for consecutive blocks from row 0; there may be several passes.
     virtual void fill(Eigen::Index first, Eigen::MatrixXf& block) = 0;
+    /// The covariance reads only rows 0, step, 2 step... (the projection reads them all):
+    /// rows that change slowly from one to the next give nearly the same axes from a sample
+    /// at a fraction of the cost. 1 (every row) unless the rows say otherwise.
+    virtual Eigen::Index covarianceStep() const { return 1; }
 };
 
 /// An existing matrix as CentredRows.
@@ -37,8 +41,9 @@ private:
 /// variance and at most `maxDimension` (n x that, double). nullopt when there is nothing to
 /// reduce: fewer than two rows, at most one column, energy <= 0 or no variance.
 ///
-/// Reads the rows twice (covariance, then projection) in blocks of kBlockRows: memory is the
-/// d x d covariance and one block, not a centred copy of the n x d matrix.
+/// Reads the rows twice (covariance of every rows.covarianceStep()-th row, then the projection
+/// of all) in blocks of kBlockRows: memory is the d x d covariance and one block, not a centred
+/// copy of the n x d matrix.
 ///
 /// `storage`, when it has n rows and at least as many columns as are kept, becomes the result
 /// (its leading columns, shrunk in place): a caller can allocate it before the temporaries the

@@ -171,6 +171,11 @@ void WindowedRows::windowValues(const double* sum, const double* sumSq, Eigen::I
     variances = variances.sqrt();
 }
 
+Eigen::Index WindowedRows::covarianceStep() const
+{
+    return std::max(1, m_half / 2);
+}
+
 Eigen::MatrixXd WindowedRows::materialise() const
 {
     Eigen::MatrixXd out(m_n, cols());

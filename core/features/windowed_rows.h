@@ -37,6 +37,10 @@ public:
     /// The whole n x cols() matrix, normalised, not centred.
     Eigen::MatrixXd materialise() const;
     void fill(Eigen::Index first, Eigen::MatrixXf& block) override;
+    /// Half the window's half-width: rows that far apart share three quarters of their
+    /// window, so the sample finds the axes of all rows (the cuts on the splice benchmark and
+    /// subject 86 are the same; the PCA's covariance was ~20 % of a whole `segment` run).
+    Eigen::Index covarianceStep() const override;
 
 private:
     /// Window mean and spread of base column c for rows [first, last), from prefix sums

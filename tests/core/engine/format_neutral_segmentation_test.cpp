@@ -35,11 +35,13 @@ struct Pinned {
 /// working frame, 86_09 at K 7 two cuts by 2 frames; the F1 of every trial is unchanged.
 /// Then the refinement moved to the windowed set over half the window (chosen on the
 /// splices, where it gains 4-6 points of F1 at 1 s), and every cut here moved with it.
+/// The PCA's axes then came from every 15th row's covariance (half the 2 s window's
+/// half-width): the cuts stayed, the Ncut values moved by 0.04-0.7 %.
 const Pinned kPinned[] = {
-    {"cmu/86/86_01.amc", 150, 7, {573, 1145, 1933, 2521, 3269, 4073}, 3.141554312074569},
-    {"cmu/86/86_09.amc", 150, 7, {717, 1377, 2081, 2941, 3645, 4245}, 3.2782284347253459},
-    {"cmu/86/86_09.amc", 450, 5, {1077, 2081, 2965, 3705}, 2.8980187433900633},
-    {"demo", 150, 6, {809, 1581, 2289, 3033, 3589}, 2.451687585920749},
+    {"cmu/86/86_01.amc", 150, 7, {573, 1145, 1933, 2521, 3269, 4073}, 3.1367814302475869},
+    {"cmu/86/86_09.amc", 150, 7, {717, 1377, 2081, 2941, 3645, 4245}, 3.2768397389127553},
+    {"cmu/86/86_09.amc", 450, 5, {1077, 2081, 2965, 3705}, 2.8966192943955993},
+    {"demo", 150, 6, {809, 1581, 2289, 3033, 3589}, 2.43494862963112},
 };
 
 std::shared_ptr<const Clip> open(const std::string& name)

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace motioncuts {
@@ -52,6 +54,45 @@ TEST(WindowedRows, BlocksMustComeInRowOrder)
     EXPECT_NO_THROW(rows.fill(10, block));
 }
 
+/// A materialised matrix read as the PCA reads WindowedRows: every `step`-th row for the covariance.
+class SampledMatrixRows final : public CentredRows {
+public:
+    SampledMatrixRows(const Eigen::MatrixXd& values, Eigen::Index step)
+        : m_rows(values)
+        , m_step(step)
+    {
+    }
+    Eigen::Index rows() const override { return m_rows.rows(); }
+    Eigen::Index cols() const override { return m_rows.cols(); }
+    void fill(Eigen::Index first, Eigen::MatrixXf& block) override { m_rows.fill(first, block); }
+    Eigen::Index covarianceStep() const override { return m_step; }
+
+private:
+    MatrixCentredRows m_rows;
+    Eigen::Index m_step;
+};
+
+/// Squared distances between every pair of rows (what the similarity graph is made of).
+Eigen::MatrixXd pairwiseSquaredDistances(const Eigen::MatrixXd& x)
+{
+    const Eigen::VectorXd norms = x.rowwise().squaredNorm();
+    Eigen::MatrixXd d = -2.0 * x * x.transpose();
+    d.colwise() += norms;
+    d.rowwise() += norms.transpose();
+    return d;
+}
+
+TEST(WindowedRows, TheCovarianceReadsEveryRowWithinHalfAWindow)
+{
+    const Clip clip = makeDemoClip();
+    const FeatureMatrix base = FeatureExtractor::extract(clip, FeatureSet::JointAngles);
+    // Half-widths 15 and 8 frames (1 and 0.5 s at 30 fps), 60 (1 s at 120 fps), 1 (a 1-frame window).
+    EXPECT_EQ(WindowedRows(base.values, base.names, 30.0, 1.0).covarianceStep(), 7);
+    EXPECT_EQ(WindowedRows(base.values, base.names, 30.0, 0.5).covarianceStep(), 4);
+    EXPECT_EQ(WindowedRows(base.values, base.names, 120.0, 1.0).covarianceStep(), 30);
+    EXPECT_EQ(WindowedRows(base.values, base.names, 30.0, 1.0 / 30.0).covarianceStep(), 1);
+}
+
 TEST(WindowedRows, TheStreamedPcaIsThePcaOfTheWholeMatrix)
 {
     const Clip clip = makeDemoClip();
@@ -62,14 +103,42 @@ TEST(WindowedRows, TheStreamedPcaIsThePcaOfTheWholeMatrix)
         reduced.maxReducedDimension = 48;
         return FeatureExtractor::extract(clip, FeatureSet::Windowed, reduced);
     }();
-    FeatureMatrix whole = FeatureExtractor::extract(clip, FeatureSet::Windowed, options);
-    FeatureExtractor::reduceDimension(whole, 0.99, 48);
-    ASSERT_EQ(streamed.values.rows(), whole.values.rows());
-    ASSERT_EQ(streamed.values.cols(), whole.values.cols());
-    EXPECT_EQ(streamed.names, whole.names);
+    const FeatureMatrix base = FeatureExtractor::extract(clip, FeatureSet::JointAngles, options);
+    const WindowedRows windowed(base.values, base.names, options.workingFps, options.windowSeconds);
+    const Eigen::MatrixXd whole = windowed.materialise();
+    SampledMatrixRows sampled(whole, windowed.covarianceStep());
+    const std::optional<Eigen::MatrixXd> reference = projectOnPrincipalAxes(sampled, 0.99, 48);
+    ASSERT_TRUE(reference.has_value());
+    ASSERT_EQ(streamed.values.rows(), reference->rows());
+    ASSERT_EQ(streamed.values.cols(), reference->cols());
     // The two centre the normalised columns on 0 and on their computed means (~1e-17 apart),
     // so a float rounding may differ here and there: nearness, at float precision.
-    EXPECT_LT((streamed.values - whole.values).cwiseAbs().maxCoeff(), 1e-5 * whole.values.cwiseAbs().maxCoeff());
+    EXPECT_LT((streamed.values - *reference).cwiseAbs().maxCoeff(), 1e-5 * reference->cwiseAbs().maxCoeff());
+}
+
+TEST(WindowedRows, AxesFromEveryStepthRowKeepTheDistancesBetweenFrames)
+{
+    // Neighbouring rows share most of their window, so the covariance of every step-th row
+    // finds nearly the axes of all rows: the frames' distances, which the graph is made of,
+    // barely move. (On the splice benchmark and subject 86 the cuts are the same.)
+    const Clip clip = makeDemoClip();
+    for (double windowSeconds : {1.0, 0.5}) {
+        SCOPED_TRACE(::testing::Message() << windowSeconds << " s window");
+        const FeatureMatrix base = FeatureExtractor::extract(clip, FeatureSet::JointAngles);
+        const WindowedRows windowed(base.values, base.names, 30.0, windowSeconds);
+        ASSERT_GT(windowed.covarianceStep(), 1);
+        const Eigen::MatrixXd whole = windowed.materialise();
+        SampledMatrixRows everyRow(whole, 1), everyStepthRow(whole, windowed.covarianceStep());
+        const std::optional<Eigen::MatrixXd> all = projectOnPrincipalAxes(everyRow, 0.99, 48);
+        const std::optional<Eigen::MatrixXd> some = projectOnPrincipalAxes(everyStepthRow, 0.99, 48);
+        ASSERT_TRUE(all && some);
+        EXPECT_NEAR(double(some->cols()), double(all->cols()), 2.0);
+        const Eigen::MatrixXd exact = pairwiseSquaredDistances(*all);
+        const double error = (pairwiseSquaredDistances(*some) - exact).cwiseAbs().maxCoeff() / exact.maxCoeff();
+        EXPECT_LT(error, 0.02);
+        EXPECT_GT(error, 0.0) << "the two PCAs read different rows; identical distances mean the step was ignored";
+        std::printf("[ info ] %.2f s window: distances off by at most %.4f of the largest\n", windowSeconds, error);
+    }
 }
 
 } // namespace
