@@ -2,7 +2,7 @@
 #include "core/features/principal_axes.h"
 
 #include <Eigen/Eigenvalues>
-#include <Spectra/MatOp/DenseSymMatProd.h>
+#include <Spectra/MatOp/DenseGenMatProd.h>
 #include <Spectra/SymEigsSolver.h>
 
 #include <algorithm>
@@ -22,7 +22,7 @@ struct LeadingEigenpairs {
 
 /// Only the lower triangle of `symmetric` is read. When few axes of many are wanted, Lanczos
 /// (Spectra) needs about 2 * count products with the matrix instead of a full dense
-/// decomposition: on 86_01's 400 windowed columns and 48 axes, ~3 ms instead of ~70 ms. It runs
+/// decomposition: on 86_01's 608 windowed columns and 48 axes, ~3 ms instead of ~70 ms. It runs
 /// in float (the covariance is a sum of float products anyway): half the memory traffic per
 /// product, 3.2 -> 1.8 ms there, and its subspace is within ~4e-5 of the double one (the bound
 /// is derived in feature_extractor_test.cpp), so the number of axes chosen for an energy
@@ -36,9 +36,13 @@ LeadingEigenpairs leadingEigenpairs(const Eigen::MatrixXd& symmetric, int count)
     const int ncv = std::min(d, std::max(2 * count + 1, count + 20));
     bool solved = false;
     if (d >= 128 && ncv < d) {
-        const Eigen::MatrixXf single = symmetric.cast<float>();
-        Spectra::DenseSymMatProd<float, Eigen::Lower> op(single);
-        Spectra::SymEigsSolver<Spectra::DenseSymMatProd<float, Eigen::Lower>> lanczos(op, count, ncv);
+        // Both triangles, for a general product: Eigen's symmetric one (reading one triangle)
+        // vectorises poorly, and the solve took 1.8x the time with it (86_01 at 30 fps, 608
+        // columns: 98 products either way, the cuts the same).
+        Eigen::MatrixXf single = symmetric.cast<float>();
+        single.triangularView<Eigen::StrictlyUpper>() = single.transpose();
+        Spectra::DenseGenMatProd<float> op(single);
+        Spectra::SymEigsSolver<Spectra::DenseGenMatProd<float>> lanczos(op, count, ncv);
         lanczos.init(); // Spectra's fixed-seed start vector: deterministic
         // Converged when each residual is below 1e-5 |lambda|: float can resolve that.
         lanczos.compute(Spectra::SortRule::LargestAlge, 1000, kLanczosTolerance);
