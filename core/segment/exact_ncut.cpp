@@ -18,6 +18,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kBlock = 64;
+// Blocks per super-block: the long runs' scan first bounds 4,096 starts at once, so that on
+// long clips (an hour: 1,700 blocks per end and layer) it does not visit every block.
+constexpr int kSuper = 64;
 // Guards 0 / 0 for runs of isolated zero-degree frames (cut and volume both 0 -> cost 0).
 constexpr double kTinyVolume = 1e-300;
 
@@ -279,10 +282,14 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
     std::vector<double> crossBlockMin(blocks, kInf);
     for (int s = 0; s <= n; ++s)
         crossBlockMin[std::size_t(s / kBlock)] = std::min(crossBlockMin[std::size_t(s / kBlock)], cross[std::size_t(s)]);
+    const std::size_t supers = blocks / kSuper + 1;
+    std::vector<double> crossSuperMin(supers, kInf);
+    for (std::size_t block = 0; block < blocks; ++block)
+        crossSuperMin[block / kSuper] = std::min(crossSuperMin[block / kSuper], crossBlockMin[block]);
     // NullNormalizedCut: the null graph's tables, and per block the largest cross0 (the
     // pruning bound needs an upper bound on the denominator cut0 = cross0(s) + cross0(e)).
     NullTables null;
-    std::vector<double> cross0BlockMax, excessBlockMin;
+    std::vector<double> cross0BlockMax, excessBlockMin, cross0SuperMax, excessSuperMin;
     if constexpr (Obj == Objective::NullNormalizedCut || Obj == Objective::ExcessCut) {
         null = nullTables(W);
         excessBlockMin.assign(blocks, kInf);
@@ -292,6 +299,12 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
         cross0BlockMax.assign(blocks, 0.0);
         for (int s = 0; s <= n; ++s)
             cross0BlockMax[std::size_t(s / kBlock)] = std::max(cross0BlockMax[std::size_t(s / kBlock)], null.cross0[std::size_t(s)]);
+        excessSuperMin.assign(supers, kInf);
+        cross0SuperMax.assign(supers, 0.0);
+        for (std::size_t block = 0; block < blocks; ++block) {
+            excessSuperMin[block / kSuper] = std::min(excessSuperMin[block / kSuper], excessBlockMin[block]);
+            cross0SuperMax[block / kSuper] = std::max(cross0SuperMax[block / kSuper], cross0BlockMax[block]);
+        }
     }
 
     // F[k][e]: optimal cost of k segments covering [0, e); arg = start of the last one.
@@ -299,6 +312,7 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
     std::vector<double> F((std::size_t(K) + 1) * stride, kInf);
     std::vector<int> arg((std::size_t(K) + 1) * stride, -1);
     std::vector<double> fBlockMin((std::size_t(K) + 1) * blocks, kInf);
+    std::vector<double> fSuperMin((std::size_t(K) + 1) * supers, kInf);
     auto layer = [&](int k) { return F.data() + std::size_t(k) * stride; };
 
     // X[s] = sum of W(i, j) over s <= i < j < e, for the current e and e - s < b. It is moved
@@ -314,7 +328,11 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
     std::vector<double> shortCost(std::size_t(n) + 1, 0.0);
     std::vector<double> shortBlockMin(blocks, kInf);
     ColumnTiles columns(W, std::max(b - 2, 0));
-    std::vector<double> longQuotient(blocks, 0.0), longCandidates(kBlock, 0.0);
+    std::vector<double> longCandidates(kBlock, 0.0);
+    // A block's quotient bound for its aligned first start, made when a layer first needs it
+    // at the current end and kept for the other layers (quotientEnd: the end it was made for).
+    std::vector<double> longQuotient(blocks, 0.0);
+    std::vector<int> quotientEnd(blocks, -1);
 
     // With cut windows, the ends any layer may take: the windows and N.
     std::vector<char> wanted;
@@ -460,16 +478,12 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
             else
                 return (diagE - diagPrefix[std::size_t(s)]) - (De - D[std::size_t(s)] - cut) / double(e - s);
         };
-        // The block bounds' second term, (min cross + cross(e)) / max denominator, for blocks
-        // starting at their aligned first start: the same for every layer.
-        auto longBoundQuotient = [&](int block, int bs) {
-            const double denominator = Obj == Objective::NormalizedCut ? De - D[std::size_t(bs)]
-                                                                       : cross0BlockMax[std::size_t(block)] + cross0E;
-            return (crossBlockMin[std::size_t(block)] + crossE) / std::max(denominator, kTinyVolume);
+        // The long-run bounds' second term, (min cross + cross(e)) / max denominator, over the
+        // starts from bs on of a block or super-block with those minima and maxima.
+        auto longBoundQuotient = [&](double crossMin, double cross0Max, int bs) {
+            const double denominator = Obj == Objective::NormalizedCut ? De - D[std::size_t(bs)] : cross0Max + cross0E;
+            return (crossMin + crossE) / std::max(denominator, kTinyVolume);
         };
-        if constexpr (Obj == Objective::NormalizedCut || Obj == Objective::NullNormalizedCut)
-            for (int block = 0; block <= longHi / kBlock && longHi >= 0; ++block)
-                longQuotient[std::size_t(block)] = longBoundQuotient(block, block * kBlock);
         auto cost = [&](int s) {
             if (s >= shortLo)
                 return shortCost[std::size_t(s)];
@@ -487,6 +501,7 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
                 break; // larger k need even later starts
             const double* prev = layer(k - 1);
             const double* prevBlockMin = fBlockMin.data() + std::size_t(k - 1) * blocks;
+            const double* prevSuperMin = fSuperMin.data() + std::size_t(k - 1) * supers;
             // The previous end's choice, a feasible candidate: its value bounds the optimum
             // from above, so that blocks which cannot reach it are skipped.
             const int hint = arg[std::size_t(k) * stride + std::size_t(e - 1)];
@@ -522,24 +537,59 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
                     const double c = hintValue;
                     if (c < best) { best = c; bestS = hint; }
                 }
+                // Lower bound over the starts from bs on of a block (or super-block) whose F,
+                // cross and excess minima and cross0 maximum are given: F >= its min, cross(s) >=
+                // its min and the denominator <= its maximum (Ncut: vol(s, e) <= vol(bs, e); null
+                // cut: cross0(s) <= the max). False when no start there can beat `best`. Kernel
+                // k-means has no such bound: every block is scanned.
+                auto mayBeat = [&](double fMin, double crossMin, double cross0Max, double excessMin, int bs) {
+                    if constexpr (Obj == Objective::ExcessCut) {
+                        // cost = (cross - cross0)(s) + const: bounded by the minimum.
+                        return fMin + excessMin + (crossE - cross0E) < best;
+                    } else if constexpr (Obj != Objective::KernelKMeans) {
+                        // The quotient is >= 0, so F's minimum alone may rule the starts out.
+                        return fMin < best && fMin + longBoundQuotient(crossMin, cross0Max, bs) < best;
+                    } else {
+                        return true;
+                    }
+                };
                 for (int block = longHi / kBlock; block >= lo / kBlock; --block) {
                     const int bs = std::max(block * kBlock, lo);
                     const int be = std::min(block * kBlock + kBlock - 1, longHi);
-                    // Lower bound over the block: F >= block min, cross(s) >= block min and the
-                    // denominator <= its block maximum (Ncut: vol(s, e) <= vol(bs, e); null cut:
-                    // cross0(s) <= block max). Kernel k-means has no such bound: scan every block.
-                    if constexpr (Obj == Objective::ExcessCut) {
-                        // cost = (cross - cross0)(s) + const: bounded by the block minimum.
-                        if (!(prevBlockMin[block] + excessBlockMin[std::size_t(block)] + (crossE - cross0E) < best))
+                    // Entering a super-block (from its top, or from the block holding longHi):
+                    // when none of its starts can beat `best`, skip to the one below it.
+                    if (block % kSuper == kSuper - 1 || block == longHi / kBlock) {
+                        const std::size_t sb = std::size_t(block / kSuper);
+                        const int superFirst = std::max(int(sb) * kSuper * kBlock, lo);
+                        const bool nullTerms = Obj == Objective::NullNormalizedCut || Obj == Objective::ExcessCut;
+                        if (!mayBeat(prevSuperMin[sb], crossSuperMin[sb], nullTerms ? cross0SuperMax[sb] : 0.0,
+                                     nullTerms ? excessSuperMin[sb] : 0.0, superFirst)) {
+                            block = int(sb) * kSuper; // the loop's --block moves below the super-block
                             continue;
-                    } else if constexpr (Obj != Objective::KernelKMeans) {
-                        // The quotient is >= 0, so F's block minimum alone may rule the block out.
+                        }
+                    }
+                    // The same bound over the block; the quotient of an aligned block is made once
+                    // per end for all layers.
+                    if constexpr (Obj == Objective::NormalizedCut || Obj == Objective::NullNormalizedCut) {
                         if (!(prevBlockMin[block] < best))
                             continue;
-                        const double quotient = bs == block * kBlock ? longQuotient[std::size_t(block)]
-                                                                     : longBoundQuotient(block, bs);
-                        const double bound = prevBlockMin[block] + quotient;
-                        if (!(bound < best))
+                        double quotient;
+                        if (bs != block * kBlock) {
+                            quotient = longBoundQuotient(crossBlockMin[std::size_t(block)],
+                                                         cross0BlockMax.empty() ? 0.0 : cross0BlockMax[std::size_t(block)], bs);
+                        } else {
+                            if (quotientEnd[std::size_t(block)] != e) {
+                                longQuotient[std::size_t(block)] = longBoundQuotient(
+                                    crossBlockMin[std::size_t(block)],
+                                    cross0BlockMax.empty() ? 0.0 : cross0BlockMax[std::size_t(block)], bs);
+                                quotientEnd[std::size_t(block)] = e;
+                            }
+                            quotient = longQuotient[std::size_t(block)];
+                        }
+                        if (!(prevBlockMin[block] + quotient < best))
+                            continue;
+                    } else if constexpr (Obj == Objective::ExcessCut) {
+                        if (!mayBeat(prevBlockMin[block], 0.0, 0.0, excessBlockMin[std::size_t(block)], bs))
                             continue;
                     }
                     double* candidate = longCandidates.data();
@@ -572,6 +622,8 @@ ExactNcutSolution solveWith(const BandedMatrix& W, int K, const ExactNcutParams&
         for (int k = 1; k <= K; ++k) {
             double& m = fBlockMin[std::size_t(k) * blocks + std::size_t(e / kBlock)];
             m = std::min(m, layer(k)[e]);
+            double& superMin = fSuperMin[std::size_t(k) * supers + std::size_t(e / (kBlock * kSuper))];
+            superMin = std::min(superMin, layer(k)[e]);
         }
     }
     }

@@ -68,7 +68,9 @@ struct ExactNcutSolution {
 /// sliding window updated in O(bandwidth) per e. The DP loops over e outermost and all K layers
 /// inside, so that window is shared by the layers. Long runs are scanned in blocks of 64 start
 /// positions with a valid lower bound (min F over the block + (min cross + cross(e)) / max vol),
-/// skipping blocks that cannot beat the best candidate: pruning never changes the optimum.
+/// skipping blocks that cannot beat the best candidate, and the same bound over super-blocks
+/// of 64 blocks first skips 4,096 starts at once (an hour of capture: 1,700 blocks per end and
+/// layer otherwise): pruning never changes the optimum.
 /// Short runs are scanned in the same blocks, bounded by min F + min short-run cost (the
 /// short-run costs are computed once per e for all layers). Reads W twice, row-major.
 /// Memory O(K * N); time O(K * N * bandwidth) plus the unpruned part of O(K * N^2).

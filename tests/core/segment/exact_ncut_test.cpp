@@ -195,6 +195,65 @@ TEST(ExactNcut, PrunedSearchMatchesAnUnprunedReferenceOnPlantedBlocksWithAWideBa
     EXPECT_EQ(solution.cutsPerK[4], (std::vector<int>{70, 115, 205, 265}));
 }
 
+/// Optimal Ncut per number of segments, O(maxK N^2) time and O(N) memory, for long graphs of
+/// a narrow band: cut([s, e)) = cross(s) + cross(e) - 2 J(s, e), J summed directly (it is
+/// zero once e - s >= the bandwidth), vol from prefix sums of the degrees.
+std::vector<double> narrowBandReferenceOptima(const BandedMatrix& w, int maxK, int minLen)
+{
+    const int n = w.size(), b = w.bandwidth();
+    std::vector<double> D(std::size_t(n) + 1, 0.0), cross(std::size_t(n) + 1, 0.0);
+    for (int i = 0; i < n; ++i) {
+        double degree = 0.0;
+        for (int j = std::max(0, i - b); j <= std::min(n - 1, i + b); ++j)
+            degree += w(i, j);
+        D[std::size_t(i) + 1] = D[std::size_t(i)] + degree;
+    }
+    for (int c = 1; c < n; ++c)
+        for (int i = std::max(0, c - b); i < c; ++i)
+            for (int j = c; j <= std::min(n - 1, i + b); ++j)
+                cross[std::size_t(c)] += w(i, j);
+    auto cost = [&](int s, int e) {
+        double J = 0.0;
+        for (int i = std::max(0, e - b); i < s; ++i)
+            for (int j = e; j <= std::min(n - 1, i + b); ++j)
+                J += w(i, j);
+        return (cross[std::size_t(s)] + cross[std::size_t(e)] - 2.0 * J) / (D[std::size_t(e)] - D[std::size_t(s)]);
+    };
+    std::vector<double> optima, f(std::size_t(n) + 1, kInf), g;
+    for (int e = minLen; e <= n; ++e)
+        f[std::size_t(e)] = cost(0, e);
+    optima.push_back(f[std::size_t(n)]);
+    for (int layer = 2; layer <= maxK; ++layer) {
+        g.assign(std::size_t(n) + 1, kInf);
+        for (int e = 1; e <= n; ++e)
+            for (int s = (layer - 1) * minLen; s + minLen <= e; ++s)
+                if (f[std::size_t(s)] < kInf)
+                    g[std::size_t(e)] = std::min(g[std::size_t(e)], f[std::size_t(s)] + cost(s, e));
+        f.swap(g);
+        optima.push_back(f[std::size_t(n)]);
+    }
+    return optima;
+}
+
+TEST(ExactNcut, PrunedSearchMatchesAReferenceAcrossManySuperBlocks)
+{
+    // 9,000 frames: three super-blocks of 4,096 starts, which the long-run scan bounds before
+    // their blocks (planted behaviours make far starts skippable), for the Ncut and the null cut.
+    const std::vector<int> lengths = {1800, 2500, 1400, 2100, 1200};
+    const BandedMatrix w = test::blockGraph(test::contiguousBlocks(lengths), 8, 1.0, 0.3, 0.4, 5);
+    ExactNcutParams params;
+    params.minSegmentFrames = 30;
+    const ExactNcutSolution solution = ExactNcut::solve(w, 5, params);
+    const std::vector<double> reference = narrowBandReferenceOptima(w, 5, 30);
+    for (int k = 1; k <= 5; ++k) {
+        EXPECT_NEAR(solution.optimalNcutPerK[std::size_t(k - 1)], reference[std::size_t(k - 1)],
+                    1e-9 * reference[std::size_t(k - 1)]) << "k " << k;
+        EXPECT_NEAR(contiguousNcutValue(w, solution.cutsPerK[std::size_t(k - 1)]), reference[std::size_t(k - 1)],
+                    1e-9 * reference[std::size_t(k - 1)]) << "k " << k;
+    }
+    EXPECT_EQ(solution.cutsPerK[4], (std::vector<int>{1800, 4300, 5700, 7800}));
+}
+
 TEST(ExactNcut, RecoversPlantedContiguousBlocks)
 {
     const std::vector<int> lengths = {40, 25, 60, 35};
