@@ -238,7 +238,7 @@ std::vector<double> narrowBandReferenceOptima(const BandedMatrix& w, int maxK, i
 TEST(ExactNcut, PrunedSearchMatchesAReferenceAcrossManySuperBlocks)
 {
     // 9,000 frames: three super-blocks of 4,096 starts, which the long-run scan bounds before
-    // their blocks (planted behaviours make far starts skippable), for the Ncut and the null cut.
+    // their blocks (planted behaviours make far starts skippable); the Ncut objective.
     const std::vector<int> lengths = {1800, 2500, 1400, 2100, 1200};
     const BandedMatrix w = test::blockGraph(test::contiguousBlocks(lengths), 8, 1.0, 0.3, 0.4, 5);
     ExactNcutParams params;
