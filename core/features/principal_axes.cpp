@@ -27,8 +27,7 @@ struct LeadingEigenpairs {
 /// product, 3.2 -> 1.8 ms there, and its subspace is within ~4e-5 of the double one (the bound
 /// is derived in feature_extractor_test.cpp), so the number of axes chosen for an energy
 /// fraction and the cuts are the same. The dense solver remains for small matrices and as a
-/// fallback. Each axis is signed so that its largest-magnitude entry is positive (deterministic
-/// output whichever solver ran; distances between frames do not depend on the signs).
+/// fallback.
 LeadingEigenpairs leadingEigenpairs(const Eigen::MatrixXd& symmetric, int count)
 {
     const int d = int(symmetric.cols());
@@ -57,13 +56,48 @@ LeadingEigenpairs leadingEigenpairs(const Eigen::MatrixXd& symmetric, int count)
         out.values = dense.eigenvalues().reverse().head(count);
         out.vectors = dense.eigenvectors().rowwise().reverse().leftCols(count);
     }
-    for (int k = 0; k < out.vectors.cols(); ++k) {
-        Eigen::Index at = 0;
-        out.vectors.col(k).cwiseAbs().maxCoeff(&at);
-        if (out.vectors(at, k) < 0.0)
-            out.vectors.col(k) = -out.vectors.col(k);
-    }
     return out;
+}
+
+/// Signs each axis so that its largest-magnitude entry is positive: the output is
+/// deterministic whichever solver ran (distances between frames do not depend on the signs).
+void signAxes(Eigen::MatrixXd& vectors)
+{
+    for (Eigen::Index k = 0; k < vectors.cols(); ++k) {
+        Eigen::Index at = 0;
+        vectors.col(k).cwiseAbs().maxCoeff(&at);
+        if (vectors(at, k) < 0.0)
+            vectors.col(k) = -vectors.col(k);
+    }
+}
+
+/// The `count` leading eigenpairs of the covariance S^T S / (m - 1) of the m sampled rows S
+/// (m < d), from the m x m Gram matrix S S^T, which has the same nonzero eigenvalues: its
+/// eigenvectors u give the covariance's as S^T u / |S^T u|. On 86_01 at 30 fps (608 columns,
+/// every 7th of 1,145 rows: m = 164) the d x d covariance and its Lanczos solve took ~3.5x the
+/// time. G is summed like the covariance (float products over at most kBlockRows columns, the
+/// blocks added in double), so its error has the covariance's bound relative to the trace.
+/// The axes are orthonormal to within Lanczos' residual (1e-5 |lambda|): 1.2-2.3e-6 measured on
+/// 86_01 and 86_09 at 30 and 120 fps, below the float projection's rounding.
+LeadingEigenpairs leadingCovarianceEigenpairsFromGram(const Eigen::MatrixXf& sampled, int count)
+{
+    const Eigen::Index m = sampled.rows(), d = sampled.cols();
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(m, m);
+    Eigen::MatrixXf blockGram(m, m);
+    for (Eigen::Index c0 = 0; c0 < d; c0 += kBlockRows) {
+        blockGram.setZero();
+        blockGram.selfadjointView<Eigen::Lower>().rankUpdate(sampled.middleCols(c0, std::min(kBlockRows, d - c0)));
+        gram.triangularView<Eigen::Lower>() += blockGram.cast<double>();
+    }
+    LeadingEigenpairs eig = leadingEigenpairs(gram, std::min<int>(count, int(m)));
+    eig.values /= double(m - 1);
+    eig.vectors = sampled.cast<double>().transpose() * eig.vectors;
+    for (Eigen::Index k = 0; k < eig.vectors.cols(); ++k) {
+        const double norm = eig.vectors.col(k).norm();
+        if (norm > 0.0) // 0: no variance along it (the rows span fewer than m directions); left 0
+            eig.vectors.col(k) /= norm;
+    }
+    return eig;
 }
 
 } // namespace
@@ -92,12 +126,19 @@ std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& source, doubl
     // ||E||_2 <= (gamma_kBlockRows + 3u) trace(C), u = 2^-24 (derived in
     // feature_extractor_test.cpp; typically ~1e-6 relative). The axes and energy fractions barely
     // move: the chosen dimension and the cuts are unchanged on 86_01/86_09 at 30 and 120 fps.
-    Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
-    Eigen::MatrixXf blockCovariance(d, d);
-    Eigen::MatrixXf block;
     // Only every step-th row enters the covariance (CentredRows::covarianceStep), rows
-    // 0, step, 2 step...; the clamp keeps at least two.
+    // 0, step, 2 step...; the clamp keeps at least two. Fewer sampled rows than columns: the
+    // rows themselves are kept (m x d < d x d) for the Gram path.
     const Eigen::Index step = std::clamp<Eigen::Index>(source.covarianceStep(), 1, n - 1);
+    const Eigen::Index sampledRows = (n - 1) / step + 1;
+    const bool gramPath = sampledRows < d;
+    Eigen::MatrixXd covariance;
+    Eigen::MatrixXf blockCovariance, kept;
+    if (gramPath)
+        kept.resize(sampledRows, d);
+    else
+        covariance = Eigen::MatrixXd::Zero(d, d), blockCovariance.resize(d, d);
+    Eigen::MatrixXf block;
     Eigen::Index used = 0;
     Eigen::MatrixXf sampled;
     for (Eigen::Index r0 = 0; r0 < n; r0 += kBlockRows) {
@@ -109,17 +150,33 @@ std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& source, doubl
         const Eigen::Index count = (block.rows() - 1 - offset) / step + 1;
         if (step > 1)
             sampled = block(Eigen::seqN(offset, count, step), Eigen::all);
-        blockCovariance.setZero();
-        blockCovariance.selfadjointView<Eigen::Lower>().rankUpdate((step > 1 ? sampled : block).transpose());
-        covariance.triangularView<Eigen::Lower>() += blockCovariance.cast<double>();
+        const Eigen::MatrixXf& rows = step > 1 ? sampled : block;
+        if (gramPath) {
+            kept.middleRows(used, count) = rows;
+        } else {
+            blockCovariance.setZero();
+            blockCovariance.selfadjointView<Eigen::Lower>().rankUpdate(rows.transpose());
+            covariance.triangularView<Eigen::Lower>() += blockCovariance.cast<double>();
+        }
         used += count;
     }
-    covariance.triangularView<Eigen::Lower>() *= 1.0 / double(used - 1);
     // The energy is the trace (the sum of all eigenvalues), so only the leading axes are needed.
-    const double total = covariance.trace();
-    if (!(total > 0.0))
-        return std::nullopt;
-    const LeadingEigenpairs eig = leadingEigenpairs(covariance, std::max(1, std::min<int>(maxDimension, int(d))));
+    const int wanted = std::max(1, std::min<int>(maxDimension, int(d)));
+    double total = 0.0;
+    LeadingEigenpairs eig;
+    if (gramPath) {
+        total = kept.cast<double>().squaredNorm() / double(used - 1);
+        if (!(total > 0.0))
+            return std::nullopt;
+        eig = leadingCovarianceEigenpairsFromGram(kept, wanted);
+    } else {
+        covariance.triangularView<Eigen::Lower>() *= 1.0 / double(used - 1);
+        total = covariance.trace();
+        if (!(total > 0.0))
+            return std::nullopt;
+        eig = leadingEigenpairs(covariance, wanted);
+    }
+    signAxes(eig.vectors);
     int keep = 0;
     double acc = 0.0;
     while (keep < int(eig.values.size()) && acc < energy * total)

@@ -42,8 +42,9 @@ private:
 /// reduce: fewer than two rows, at most one column, energy <= 0 or no variance.
 ///
 /// Reads the rows twice (covariance of every rows.covarianceStep()-th row, then the projection
-/// of all) in blocks of kBlockRows: memory is the d x d covariance and one block, not a centred
-/// copy of the n x d matrix.
+/// of all) in blocks of kBlockRows: memory is the d x d covariance (or, when fewer rows are
+/// sampled than there are columns, those m rows and their m x m Gram matrix) and one block,
+/// not a centred copy of the n x d matrix.
 ///
 /// `storage`, when it has n rows and at least as many columns as are kept, becomes the result
 /// (its leading columns, shrunk in place): a caller can allocate it before the temporaries the

@@ -163,6 +163,36 @@ TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
     }
 }
 
+TEST(FeatureExtractorReduceDimension, FewerRowsThanColumnsMatchesDenseEigenOnSeededData)
+{
+    // 160 rows of 300 columns: the covariance's axes come from the 160 x 160 Gram matrix (the
+    // path the windowed set's sampled rows take). Its float error relative to its trace is the
+    // covariance's, and the gap in units of that trace the same, so the covariance's bounds hold.
+    Eigen::VectorXd spread(300);
+    for (int c = 0; c < 300; ++c)
+        spread[c] = std::exp(-0.06 * c);
+    FeatureMatrix f = plantedData(160, spread, 13);
+    const Eigen::MatrixXd reference = denseReference(f.values, 0.99, 48);
+    const double eps = floatCovarianceBound(f.values, true);
+    const double bound = weightedSubspaceBound(f.values, int(reference.cols()), true)
+                         + floatProjectionBound(f.values, reference);
+    FeatureExtractor::reduceDimension(f, 0.99, 48);
+    ASSERT_EQ(f.values.cols(), reference.cols());
+    EXPECT_GT(f.values.cols(), 20);
+    EXPECT_LT(f.values.cols(), 48);
+    EXPECT_LT(bound, 1e-2) << "the bound must stay small enough to tell a wrong subspace apart";
+    EXPECT_LT(gramDifference(f.values, reference), 1e-9 + bound);
+    // Columns are uncorrelated and sorted by variance, like principal components.
+    const Eigen::MatrixXd cov = f.values.transpose() * f.values / double(f.values.rows() - 1);
+    for (int a = 0; a < cov.cols(); ++a) {
+        if (a + 1 < cov.cols()) {
+            EXPECT_GE(cov(a, a), cov(a + 1, a + 1));
+        }
+        for (int b = 0; b < a; ++b)
+            EXPECT_NEAR(cov(a, b), 0.0, 1e-9 * cov(0, 0) + eps + bound * cov(0, 0));
+    }
+}
+
 TEST(FeatureExtractorReduceDimension, CapsTheDimensionOnAFlatSpectrum)
 {
     FeatureMatrix f = plantedData(500, Eigen::VectorXd::Ones(200), 11);
