@@ -91,7 +91,8 @@ LeadingEigenpairs leadingCovarianceEigenpairsFromGram(const Eigen::MatrixXf& sam
     }
     LeadingEigenpairs eig = leadingEigenpairs(gram, std::min<int>(count, int(m)));
     eig.values /= double(m - 1);
-    eig.vectors = sampled.cast<double>().transpose() * eig.vectors;
+    // In float like the projection the axes are rounded for (a float sum of m products).
+    eig.vectors = (sampled.transpose() * eig.vectors.cast<float>()).cast<double>();
     for (Eigen::Index k = 0; k < eig.vectors.cols(); ++k) {
         const double norm = eig.vectors.col(k).norm();
         if (norm > 0.0) // 0: no variance along it (the rows span fewer than m directions); left 0
@@ -141,7 +142,9 @@ std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& source, doubl
     Eigen::MatrixXf block;
     Eigen::Index used = 0;
     Eigen::MatrixXf sampled;
-    for (Eigen::Index r0 = 0; r0 < n; r0 += kBlockRows) {
+    if (gramPath && source.fillSampled(kept))
+        used = sampledRows;
+    for (Eigen::Index r0 = 0; r0 < n && used < sampledRows; r0 += kBlockRows) {
         block.resize(std::min(kBlockRows, n - r0), d);
         source.fill(r0, block);
         const Eigen::Index offset = (step - r0 % step) % step; // the block's first sampled row

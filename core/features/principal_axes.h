@@ -22,6 +22,15 @@ public:
     /// rows that change slowly from one to the next give nearly the same axes from a sample
     /// at a fraction of the cost. 1 (every row) unless the rows say otherwise.
     virtual Eigen::Index covarianceStep() const { return 1; }
+    /// Rows 0, step, 2 step... (step = covarianceStep()), all of them, into `sampled` (already
+    /// sized to their count x cols()), with the bits fill gives them, when the source already
+    /// holds them; false (nothing written) makes the caller read them through fill. Called at
+    /// most once: a source may release them.
+    virtual bool fillSampled(Eigen::MatrixXf& sampled)
+    {
+        (void)sampled;
+        return false;
+    }
 };
 
 /// An existing matrix as CentredRows.

@@ -50,13 +50,21 @@ WindowedRows::WindowedRows(const Eigen::MatrixXd& base, const std::vector<std::s
     m_values.resize(std::size_t(m_n));
     m_spreads.resize(std::size_t(m_n));
 
-    // Pass 1: each windowed column's mean and spread (z-scoring), one base column at a time.
+    // Pass 1: each windowed column's mean and spread (z-scoring), one base column at a time,
+    // and the covariance's sample rows where the PCA takes its Gram path (fillSampled).
+    const Eigen::Index step = std::clamp<Eigen::Index>(covarianceStep(), 1, std::max<Eigen::Index>(1, m_n - 1));
+    const Eigen::Index sampledRows = m_n > 0 ? (m_n - 1) / step + 1 : 0;
+    if (step > 1 && sampledRows < Eigen::Index(columns))
+        m_sampled.resize(sampledRows, Eigen::Index(columns));
     std::vector<double> spread(columns, 0.0);
     forEachColumn(0, m_n, false, [&](Eigen::Index c, double* means, double* spreads) {
         for (const auto& [column, values] : {std::pair{c, means}, std::pair{m_d + c, spreads}}) {
             const double mean = fixedOrderSum(values, m_n) / double(m_n);
             m_mean[std::size_t(column)] = mean;
             spread[std::size_t(column)] = spreadOf(values, m_n, mean);
+            if (m_sampled.size() > 0)
+                m_sampled.col(column) = Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<>>(
+                    values, sampledRows, Eigen::InnerStride<>(step));
         }
     });
     // Each half is one block of unit total variance: 1 / sqrt(its varying columns) on top of
@@ -191,6 +199,29 @@ Eigen::MatrixXd WindowedRows::materialise() const
         }
     });
     return out;
+}
+
+bool WindowedRows::fillSampled(Eigen::MatrixXf& sampled)
+{
+    if (m_sampled.size() == 0 || sampled.rows() != m_sampled.rows() || sampled.cols() != cols())
+        return false;
+    std::vector<double> values(std::size_t(m_sampled.rows()));
+    for (Eigen::Index column = 0; column < m_sampled.cols(); ++column) {
+        const Eigen::Index k = m_kept[std::size_t(column)];
+        if (k < 0)
+            continue;
+        // fill's expressions and roundings, in its two loops.
+        const double mean = m_mean[std::size_t(column)], scale = m_scale[std::size_t(column)];
+        const double* raw = m_sampled.col(column).data();
+        for (std::size_t i = 0; i < values.size(); ++i)
+            values[i] = (raw[i] - mean) * scale;
+        const double centre = m_columnMeans[k];
+        float* o = sampled.col(k).data();
+        for (std::size_t i = 0; i < values.size(); ++i)
+            o[i] = float(values[i] - centre);
+    }
+    m_sampled = Eigen::MatrixXd();
+    return true;
 }
 
 void WindowedRows::fill(Eigen::Index first, Eigen::MatrixXf& block)

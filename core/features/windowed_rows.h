@@ -41,6 +41,10 @@ public:
     /// window, so the sample finds the axes of all rows (the cuts on the splice benchmark and
     /// subject 86 are the same; the PCA's covariance was ~20 % of a whole `segment` run).
     Eigen::Index covarianceStep() const override;
+    /// The sampled rows' window values are kept from the constructor's pass over the columns
+    /// when there are fewer of them than windowed columns (the PCA's Gram path), so the PCA
+    /// does not compute every row's windows once more to read one in covarianceStep().
+    bool fillSampled(Eigen::MatrixXf& sampled) override;
 
 private:
     /// Window mean and spread of base column c for rows [first, last), from prefix sums
@@ -64,6 +68,10 @@ private:
     std::vector<Eigen::Index> m_kept;
     std::vector<std::string> m_names;
     Eigen::RowVectorXd m_columnMeans;
+
+    /// Window values (means, then spreads: 2d columns) of rows 0, step, 2 step..., before
+    /// normalising; empty when not kept or once handed out.
+    Eigen::MatrixXd m_sampled;
 
     /// fill's state: the prefix sums at the next block's first prefix index, per base column.
     Eigen::Index m_nextRow = 0;

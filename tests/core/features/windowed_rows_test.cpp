@@ -54,6 +54,29 @@ TEST(WindowedRows, BlocksMustComeInRowOrder)
     EXPECT_NO_THROW(rows.fill(10, block));
 }
 
+TEST(WindowedRows, TheKeptSampleHoldsTheBitsFillGivesItsRows)
+{
+    const Clip clip = makeDemoClip();
+    const FeatureMatrix base = FeatureExtractor::extract(clip, FeatureSet::JointAngles);
+    WindowedRows rows(base.values, base.names, 30.0, 1.0);
+    const Eigen::Index step = rows.covarianceStep(), m = (rows.rows() - 1) / step + 1;
+    ASSERT_GT(step, 1);
+    ASSERT_LT(m, rows.cols()) << "the demo clip must be short enough for the PCA's Gram path";
+    Eigen::MatrixXf whole(rows.rows(), rows.cols());
+    rows.fill(0, whole);
+    Eigen::MatrixXf sampled(m, rows.cols());
+    ASSERT_TRUE(rows.fillSampled(sampled));
+    EXPECT_TRUE(sampled == whole(Eigen::seqN(0, m, step), Eigen::all));
+    EXPECT_FALSE(rows.fillSampled(sampled)) << "handed out once, then released";
+    Eigen::MatrixXf wrongHeight(m + 1, rows.cols());
+    EXPECT_FALSE(WindowedRows(base.values, base.names, 30.0, 1.0).fillSampled(wrongHeight));
+    // Every row sampled (a window of one frame): nothing kept, the PCA reads through fill.
+    WindowedRows everyRow(base.values, base.names, 30.0, 1.0 / 30.0);
+    ASSERT_EQ(everyRow.covarianceStep(), 1);
+    Eigen::MatrixXf all(everyRow.rows(), everyRow.cols());
+    EXPECT_FALSE(everyRow.fillSampled(all));
+}
+
 /// A materialised matrix read as the PCA reads WindowedRows: every `step`-th row for the covariance.
 class SampledMatrixRows final : public CentredRows {
 public:
