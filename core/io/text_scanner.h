@@ -100,22 +100,20 @@ inline bool TextScanner::parseShortDecimal(const char* first, const char* last, 
         negative = *p == '-';
         ++p;
     }
+    // Digit and exponent counts from the pointers, after the loops: per digit only the
+    // multiply-add (wraps past 19 digits, which are then refused).
     std::uint64_t mantissa = 0;
-    int digits = 0;
+    const char* const integerBegin = p;
+    while (p < last && unsigned(*p - '0') < 10u)
+        mantissa = mantissa * 10 + unsigned(*p++ - '0');
+    int digits = int(p - integerBegin);
     int exponent = 0;
-    while (p < last && unsigned(*p - '0') < 10u) {
-        mantissa = mantissa * 10 + unsigned(*p - '0');
-        ++digits;
-        ++p;
-    }
     if (p < last && *p == '.') {
-        ++p;
-        while (p < last && unsigned(*p - '0') < 10u) {
-            mantissa = mantissa * 10 + unsigned(*p - '0');
-            ++digits;
-            --exponent;
-            ++p;
-        }
+        const char* const fractionBegin = ++p;
+        while (p < last && unsigned(*p - '0') < 10u)
+            mantissa = mantissa * 10 + unsigned(*p++ - '0');
+        exponent = -int(p - fractionBegin);
+        digits -= exponent;
     }
     if (digits == 0 || digits > 19)
         return false;
