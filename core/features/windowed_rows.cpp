@@ -145,14 +145,15 @@ void WindowedRows::windowValues(const double* sum, const double* sumSq, Eigen::I
 {
     const Eigen::Index h = m_half, n = m_n;
     // Rows whose window is whole, [h, n - h), in a loop the compiler vectorises (no clamping);
-    // the clipped ends with the same expression. The square roots after, as one array
-    // expression (std::sqrt, errno-setting, stops GCC vectorising the loops).
+    // the clipped ends with the same expression. Sums are scaled by the window's reciprocal:
+    // two divisions per value took ~5 % of the windowed features. The square roots after, as
+    // one array expression (std::sqrt, errno-setting, stops GCC vectorising the loops).
     auto clipped = [&](Eigen::Index i) {
         const Eigen::Index a = std::max<Eigen::Index>(0, i - h) - offset;
         const Eigen::Index b = std::min<Eigen::Index>(n, i + h + 1) - offset;
-        const double count = double(b - a);
-        const double mi = (sum[b] - sum[a]) / count;
-        const double m2 = (sumSq[b] - sumSq[a]) / count;
+        const double inverseCount = 1.0 / double(b - a);
+        const double mi = (sum[b] - sum[a]) * inverseCount;
+        const double m2 = (sumSq[b] - sumSq[a]) * inverseCount;
         mean[i - first] = mi;
         spread[i - first] = std::max(m2 - mi * mi, 0.0);
     };
@@ -160,7 +161,7 @@ void WindowedRows::windowValues(const double* sum, const double* sumSq, Eigen::I
     const Eigen::Index wholeEnd = std::clamp(n - h, wholeBegin, last);
     for (Eigen::Index i = first; i < wholeBegin; ++i)
         clipped(i);
-    const double count = double(2 * h + 1);
+    const double inverseCount = 1.0 / double(2 * h + 1);
     const double* sumA = sum + (wholeBegin - h - offset);
     const double* sumB = sum + (wholeBegin + h + 1 - offset);
     const double* sumSqA = sumSq + (wholeBegin - h - offset);
@@ -168,8 +169,8 @@ void WindowedRows::windowValues(const double* sum, const double* sumSq, Eigen::I
     double* meanOut = mean + (wholeBegin - first);
     double* spreadOut = spread + (wholeBegin - first);
     for (Eigen::Index k = 0; k < wholeEnd - wholeBegin; ++k) {
-        const double mi = (sumB[k] - sumA[k]) / count;
-        const double m2 = (sumSqB[k] - sumSqA[k]) / count;
+        const double mi = (sumB[k] - sumA[k]) * inverseCount;
+        const double m2 = (sumSqB[k] - sumSqA[k]) * inverseCount;
         meanOut[k] = mi;
         spreadOut[k] = std::max(m2 - mi * mi, 0.0);
     }
