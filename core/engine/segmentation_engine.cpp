@@ -312,17 +312,37 @@ std::shared_ptr<const FeatureMatrix> SegmentationEngine::featuresFor(Purpose pur
     std::lock_guard lock(m_mutex);
     const FeatureKey key = featureKey(purpose, params);
     auto& slot = m_cache->features[key];
-    if (!slot && m_clip->motion.frameCount() > 0) {
-        // Refuse a clip whose features alone would not fit, before extracting them.
-        MemoryEstimate estimate = estimateSegmentationMemory(*m_clip, params);
-        estimate.featureKeptBytes = estimate.similarityBytes = estimate.graphBytes = estimate.solverBytes = 0;
-        estimate.refinementBytes = 0;
-        requireWithinBudget(estimate, params.memoryBudgetBytes);
-    }
+    if (!slot && m_clip->motion.frameCount() > 0)
+        requireFeaturesFit(params); // before extracting them
     if (!slot)
         slot = std::make_shared<const FeatureMatrix>(
             FeatureExtractor::extract(*m_clip, std::get<0>(key), featureOptionsFor(key), progress));
     return slot;
+}
+
+void SegmentationEngine::requireFeaturesFit(const SegmentationParams& params) const
+{
+    MemoryEstimate estimate = estimateSegmentationMemory(*m_clip, params);
+    estimate.featureKeptBytes = estimate.similarityBytes = estimate.graphBytes = estimate.solverBytes = 0;
+    estimate.refinementBytes = 0;
+    requireWithinBudget(estimate, params.memoryBudgetBytes);
+}
+
+void SegmentationEngine::makeRefinedRunsFeatures(const SegmentationParams& params, const ProgressCallback& progress)
+{
+    std::lock_guard lock(m_mutex);
+    const FeatureKey keys[] = {featureKey(Purpose::Segmentation, params), featureKey(Purpose::Refinement, params)};
+    const auto cached = [&](const FeatureKey& key) {
+        const auto found = m_cache->features.find(key);
+        return found != m_cache->features.end() && found->second;
+    };
+    if (m_clip->motion.frameCount() == 0 || cached(keys[0]) || cached(keys[1]))
+        return;
+    requireFeaturesFit(params);
+    std::vector<FeatureMatrix> sets =
+        FeatureExtractor::extractWindowed(*m_clip, {featureOptionsFor(keys[0]), featureOptionsFor(keys[1])}, progress);
+    for (int s = 0; s < 2; ++s)
+        m_cache->features[keys[s]] = std::make_shared<const FeatureMatrix>(std::move(sets[std::size_t(s)]));
 }
 
 std::shared_ptr<const BandedMatrix> SegmentationEngine::graph(const SegmentationParams& params,
@@ -443,6 +463,10 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
     try {
         const bool refining = isNcutMethod(requested.method) && requested.refineCuts
                               && requested.featureSet == FeatureSet::Windowed;
+        // A fixed K of 1 has no cuts to refine.
+        const bool refinementFeatures = refining && (requested.autoK || requested.k > 1);
+        if (refinementFeatures)
+            makeRefinedRunsFeatures(requested, subRange(progress, 0.0, 0.3));
         const auto featureMatrix = features(requested, subRange(progress, 0.0, refining ? 0.2 : 0.3));
         const int n = featureMatrix->frameCount();
         const double fps = featureMatrix->fps;
@@ -466,12 +490,12 @@ SegmentationResult SegmentationEngine::run(const SegmentationParams& requested, 
             if (params.autoSigma)
                 params.sigmaFrames = SuggestionOptions{}.sigmaSeconds.front() * fps;
         } else {
-            // The refinement's features before any W (one order of stages for every caching):
-            // in a one-shot run they then take the blocks the first set's scratch left free;
-            // made after W is freed, they landed partly in holes whose pages had been returned
-            // before W (releaseFreeHeapHoles), faulting them back (+0.13 GB at the peak for an
-            // hour of capture). A fixed K of 1 has no cuts to refine.
-            if (refining && (params.autoK || params.k > 1))
+            // The refinement's features before any W (one order of stages for every caching;
+            // made above with the segmentation's unless one of the two was cached): made after
+            // W is freed, they landed partly in holes whose pages had been returned before W
+            // (releaseFreeHeapHoles), faulting them back (+0.13 GB at the peak for an hour of
+            // capture).
+            if (refinementFeatures)
                 featuresFor(Purpose::Refinement, params, subRange(progress, 0.2, 0.3));
             if (params.autoSigma || params.autoK) {
                 // Room for fewer than two segments of the minimum duration: K is 1.

@@ -61,6 +61,11 @@ private:
                                                      const ProgressCallback& progress);
     std::shared_ptr<const BandedMatrix> graphFor(Purpose purpose, const SegmentationParams& params,
                                                  const ProgressCallback& progress);
+    /// Both windowed sets a refined run needs, from one pass of kinematics, unless either is
+    /// cached already (featuresFor then makes the other alone).
+    void makeRefinedRunsFeatures(const SegmentationParams& params, const ProgressCallback& progress);
+    /// Throws when the features of these params alone would not fit the memory budget.
+    void requireFeaturesFit(const SegmentationParams& params) const;
 
     struct Cache;
     std::shared_ptr<const Clip> m_clip;

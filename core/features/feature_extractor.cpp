@@ -251,6 +251,45 @@ bool projectInto(FeatureMatrix& features, CentredRows& rows, double energy, int 
     return true;
 }
 
+void checkClip(const Clip& clip, const FeatureOptions& options)
+{
+    const Motion& motion = clip.motion;
+    if (motion.frameCount() == 0 || clip.skeleton.joints.empty())
+        throw std::invalid_argument("cannot compute features of an empty clip");
+    if (motion.channelCount != clip.skeleton.channelCount())
+        throw std::invalid_argument("motion has " + std::to_string(motion.channelCount)
+                                    + " channels per frame but the skeleton defines " + std::to_string(clip.skeleton.channelCount()));
+    if (!(options.workingFps > 0.0))
+        throw std::invalid_argument("working frame rate must be positive, got " + std::to_string(options.workingFps));
+}
+
+/// The effective working rate: a rate above the source's is clamped to it.
+double effectiveFps(const Motion& motion, double workingFps) { return motion.fps / std::max(1.0, motion.fps / workingFps); }
+
+/// The memory a windowed set is projected into, made before its base features (see extract).
+Eigen::MatrixXd windowedStorage(Eigen::Index rows, const FeatureOptions& options)
+{
+    Eigen::MatrixXd storage;
+    if (options.reducedEnergy > 0.0)
+        storage.resize(rows, std::clamp(options.maxReducedDimension, 1, 256));
+    return storage;
+}
+
+/// FeatureSet::Windowed's values from its base joint angles: projected (into `storage`) when
+/// the options ask for it and there is something to reduce, `names` then left empty for the
+/// caller to fill once the base is freed; otherwise the whole matrix, with its names.
+Eigen::MatrixXd windowedValues(const FeatureMatrix& base, double fps, const FeatureOptions& options,
+                               Eigen::MatrixXd storage, std::vector<std::string>& names)
+{
+    WindowedRows windowed(base.values, base.names, fps, options.windowSeconds);
+    if (options.reducedEnergy > 0.0)
+        if (std::optional<Eigen::MatrixXd> values = projectOnPrincipalAxes(
+                windowed, options.reducedEnergy, options.maxReducedDimension, std::move(storage)))
+            return std::move(*values);
+    names = windowed.names();
+    return windowed.materialise();
+}
+
 } // namespace
 
 std::vector<int> FeatureExtractor::sampleRows(int frameCount, double sourceFps, double workingFps)
@@ -307,18 +346,10 @@ void FeatureExtractor::reduceDimension(FeatureMatrix& features, double energy, i
 FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const FeatureOptions& options,
                                         const ProgressCallback& progress)
 {
+    checkClip(clip, options);
     const Motion& motion = clip.motion;
-    if (motion.frameCount() == 0 || clip.skeleton.joints.empty())
-        throw std::invalid_argument("cannot compute features of an empty clip");
-    if (motion.channelCount != clip.skeleton.channelCount())
-        throw std::invalid_argument("motion has " + std::to_string(motion.channelCount)
-                                    + " channels per frame but the skeleton defines " + std::to_string(clip.skeleton.channelCount()));
-    if (!(options.workingFps > 0.0))
-        throw std::invalid_argument("working frame rate must be positive, got " + std::to_string(options.workingFps));
-
     const std::vector<int> rows = sampleRows(motion.frameCount(), motion.fps, options.workingFps);
-    // The effective rate: a working rate above the source rate is clamped to it.
-    const double fps = motion.fps / std::max(1.0, motion.fps / options.workingFps);
+    const double fps = effectiveFps(motion, options.workingFps);
     FeatureMatrix features;
     bool reduced = false; // the windowed set is projected as it is made
     switch (set) {
@@ -337,25 +368,13 @@ FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const 
         // that stayed resident beside W, held below the 2 KB of the result's column names).
         // Untouched columns cost no memory; a cap above 256 columns falls back to a fresh
         // allocation.
-        const bool project = options.reducedEnergy > 0.0;
-        Eigen::MatrixXd storage;
-        if (project)
-            storage.resize(Eigen::Index(rows.size()), std::clamp(options.maxReducedDimension, 1, 256));
-        bool projected = false;
+        Eigen::MatrixXd storage = windowedStorage(Eigen::Index(rows.size()), options);
         {
             const FeatureMatrix base = jointAngles(clip, rows, fps, progress);
-            WindowedRows windowed(base.values, base.names, fps, options.windowSeconds);
             checkCancelled(progress, 0.9);
-            std::optional<Eigen::MatrixXd> values;
-            if (project)
-                values = projectOnPrincipalAxes(windowed, options.reducedEnergy, options.maxReducedDimension,
-                                                std::move(storage));
-            projected = values.has_value();
-            features.values = projected ? std::move(*values) : windowed.materialise();
-            if (!projected)
-                features.names = windowed.names();
+            features.values = windowedValues(base, fps, options, std::move(storage), features.names);
         }
-        if (projected)
+        if (features.names.empty())
             features.names = componentNames(features.values.cols());
         reduced = true;
         break;
@@ -375,6 +394,41 @@ FeatureMatrix FeatureExtractor::extract(const Clip& clip, FeatureSet set, const 
     // into its next stage (the engine would report progress again after being told to stop).
     checkCancelled(progress, 1.0);
     return features;
+}
+
+std::vector<FeatureMatrix> FeatureExtractor::extractWindowed(const Clip& clip, const std::vector<FeatureOptions>& sets,
+                                                            const ProgressCallback& progress)
+{
+    if (sets.empty())
+        return {};
+    for (const FeatureOptions& options : sets) {
+        checkClip(clip, options);
+        if (options.workingFps != sets.front().workingFps)
+            throw std::invalid_argument("extractWindowed: every set must have the same working rate");
+    }
+    const Motion& motion = clip.motion;
+    const std::vector<int> rows = sampleRows(motion.frameCount(), motion.fps, sets.front().workingFps);
+    const double fps = effectiveFps(motion, sets.front().workingFps);
+    // As extract: every result's memory before the base, nothing that outlives it made while it lives.
+    std::vector<FeatureMatrix> out(sets.size());
+    std::vector<Eigen::MatrixXd> storage;
+    for (const FeatureOptions& options : sets)
+        storage.push_back(windowedStorage(Eigen::Index(rows.size()), options));
+    {
+        const FeatureMatrix base = jointAngles(clip, rows, fps, progress); // reports up to 0.5
+        for (std::size_t s = 0; s < sets.size(); ++s) {
+            checkCancelled(progress, 0.5 + 0.4 * double(s) / double(sets.size()));
+            out[s].values = windowedValues(base, fps, sets[s], std::move(storage[s]), out[s].names);
+        }
+    }
+    for (FeatureMatrix& features : out) {
+        if (features.names.empty())
+            features.names = componentNames(features.values.cols());
+        features.fps = fps;
+        features.sourceRows = rows;
+    }
+    checkCancelled(progress, 1.0);
+    return out;
 }
 
 } // namespace motioncuts

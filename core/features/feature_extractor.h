@@ -6,6 +6,8 @@
 #include "core/progress.h"
 #include "core/skeleton/clip.h"
 
+#include <vector>
+
 namespace motioncuts {
 
 /// How features are computed. Times are in seconds so that they mean the same at any rate.
@@ -33,6 +35,12 @@ public:
     /// Throws std::invalid_argument for an empty clip or non-positive rates.
     static FeatureMatrix extract(const Clip& clip, FeatureSet set, const FeatureOptions& options = {},
                                  const ProgressCallback& progress = {});
+
+    /// FeatureSet::Windowed once per options (windows, projections; one working rate), from one
+    /// computation of the joint angles they summarise: what `extract` gives for each, at the
+    /// cost of one set's kinematics (the engine's segmentation and refinement sets).
+    static std::vector<FeatureMatrix> extractWindowed(const Clip& clip, const std::vector<FeatureOptions>& sets,
+                                                      const ProgressCallback& progress = {});
 
     /// Motion rows (0-based) sampled at `workingFps` from a clip of `frameCount` rows at `sourceFps`.
     static std::vector<int> sampleRows(int frameCount, double sourceFps, double workingFps);

@@ -15,7 +15,9 @@
 #include <cmath>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace motioncuts {
 namespace {
@@ -264,6 +266,42 @@ TEST(FeatureExtractorReduceDimension, GivenStorageGivesTheSameProjection)
         ASSERT_TRUE(given.has_value());
         EXPECT_EQ(*given, *fresh) << height << " x " << width;
     }
+}
+
+TEST(FeatureExtractorWindowedSets, EachSetIsTheOneExtractGivesForItsOptions)
+{
+    // The engine's two windowed sets (1 s and 0.5 s windows, projected) from one pass of
+    // kinematics, and an unprojected one: the same bits as made one at a time.
+    const Clip clip = makeDemoClip();
+    FeatureOptions coarse, fine, whole;
+    coarse.reducedEnergy = fine.reducedEnergy = 0.99;
+    coarse.maxReducedDimension = fine.maxReducedDimension = 48;
+    fine.windowSeconds = 0.5;
+    whole.windowSeconds = 2.0;
+    const std::vector<FeatureMatrix> sets = FeatureExtractor::extractWindowed(clip, {coarse, fine, whole});
+    ASSERT_EQ(sets.size(), 3u);
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        SCOPED_TRACE(::testing::Message() << "set " << s);
+        const FeatureMatrix alone = FeatureExtractor::extract(clip, FeatureSet::Windowed, s == 0 ? coarse : s == 1 ? fine : whole);
+        EXPECT_EQ(sets[s].values, alone.values);
+        EXPECT_EQ(sets[s].names, alone.names);
+        EXPECT_EQ(sets[s].fps, alone.fps);
+        EXPECT_EQ(sets[s].sourceRows, alone.sourceRows);
+    }
+    EXPECT_LE(sets[0].values.cols(), 48);
+    EXPECT_GT(sets[2].values.cols(), 48) << "unprojected: every varying mean and spread";
+    EXPECT_NE(sets[0].values, sets[1].values);
+}
+
+TEST(FeatureExtractorWindowedSets, RefusesSetsOfDifferentWorkingRates)
+{
+    const Clip clip = makeDemoClip();
+    FeatureOptions a, b;
+    b.workingFps = 60.0;
+    EXPECT_THROW(FeatureExtractor::extractWindowed(clip, {a, b}), std::invalid_argument);
+    EXPECT_TRUE(FeatureExtractor::extractWindowed(clip, {}).empty());
+    b.workingFps = 0.0;
+    EXPECT_THROW(FeatureExtractor::extractWindowed(clip, {b}), std::invalid_argument);
 }
 
 /// Brute-force windowed features of `base`: mean and population spread of each column over
