@@ -135,13 +135,15 @@ double weightedSubspaceBound(const Eigen::MatrixXd& x, int keep, bool lanczos)
     return floatCovarianceBound(x, lanczos) * std::sqrt(2.0 * mixing / kept);
 }
 
-TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
+/// `rows` planted rows of 300 columns (the Lanczos path) with a smoothly decaying spectrum, where
+/// 99% needs 40-odd axes: the projection matches the dense reference within the bounds above,
+/// and its columns are uncorrelated and sorted by variance, like principal components.
+void expectTheDenseReferencesAxes(int rows, unsigned seed)
 {
-    // 300 columns (the Lanczos path), a smoothly decaying spectrum: 99% needs 40-odd axes.
     Eigen::VectorXd spread(300);
     for (int c = 0; c < 300; ++c)
         spread[c] = std::exp(-0.06 * c);
-    FeatureMatrix f = plantedData(900, spread, 7);
+    FeatureMatrix f = plantedData(rows, spread, seed);
     const Eigen::MatrixXd reference = denseReference(f.values, 0.99, 48);
     const double eps = floatCovarianceBound(f.values, true);
     const double bound = weightedSubspaceBound(f.values, int(reference.cols()), true)
@@ -153,7 +155,6 @@ TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
     EXPECT_EQ(f.names.size(), std::size_t(f.values.cols()));
     EXPECT_LT(bound, 1e-2) << "the bound must stay small enough to tell a wrong subspace apart";
     EXPECT_LT(gramDifference(f.values, reference), 1e-9 + bound);
-    // Columns are uncorrelated and sorted by variance, like principal components.
     const Eigen::MatrixXd cov = f.values.transpose() * f.values / double(f.values.rows() - 1);
     for (int a = 0; a < cov.cols(); ++a) {
         if (a + 1 < cov.cols()) {
@@ -165,34 +166,17 @@ TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
     }
 }
 
+TEST(FeatureExtractorReduceDimension, ManyColumnsMatchesDenseEigenOnSeededData)
+{
+    expectTheDenseReferencesAxes(900, 7);
+}
+
 TEST(FeatureExtractorReduceDimension, FewerRowsThanColumnsMatchesDenseEigenOnSeededData)
 {
-    // 160 rows of 300 columns: the covariance's axes come from the 160 x 160 Gram matrix (the
-    // path the windowed set's sampled rows take). Its float error relative to its trace is the
-    // covariance's, and the gap in units of that trace the same, so the covariance's bounds hold.
-    Eigen::VectorXd spread(300);
-    for (int c = 0; c < 300; ++c)
-        spread[c] = std::exp(-0.06 * c);
-    FeatureMatrix f = plantedData(160, spread, 13);
-    const Eigen::MatrixXd reference = denseReference(f.values, 0.99, 48);
-    const double eps = floatCovarianceBound(f.values, true);
-    const double bound = weightedSubspaceBound(f.values, int(reference.cols()), true)
-                         + floatProjectionBound(f.values, reference);
-    FeatureExtractor::reduceDimension(f, 0.99, 48);
-    ASSERT_EQ(f.values.cols(), reference.cols());
-    EXPECT_GT(f.values.cols(), 20);
-    EXPECT_LT(f.values.cols(), 48);
-    EXPECT_LT(bound, 1e-2) << "the bound must stay small enough to tell a wrong subspace apart";
-    EXPECT_LT(gramDifference(f.values, reference), 1e-9 + bound);
-    // Columns are uncorrelated and sorted by variance, like principal components.
-    const Eigen::MatrixXd cov = f.values.transpose() * f.values / double(f.values.rows() - 1);
-    for (int a = 0; a < cov.cols(); ++a) {
-        if (a + 1 < cov.cols()) {
-            EXPECT_GE(cov(a, a), cov(a + 1, a + 1));
-        }
-        for (int b = 0; b < a; ++b)
-            EXPECT_NEAR(cov(a, b), 0.0, 1e-9 * cov(0, 0) + eps + bound * cov(0, 0));
-    }
+    // 160 rows: the covariance's axes come from the 160 x 160 Gram matrix (the path the
+    // windowed set's sampled rows take). Its float error relative to its trace is the
+    // covariance's, and the gap in units of that trace the same, so the same bounds hold.
+    expectTheDenseReferencesAxes(160, 13);
 }
 
 TEST(FeatureExtractorReduceDimension, CapsTheDimensionOnAFlatSpectrum)
