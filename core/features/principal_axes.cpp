@@ -77,7 +77,7 @@ void signAxes(Eigen::MatrixXd& vectors)
 /// every 7th of 1,145 rows: m = 164) the d x d covariance and its Lanczos solve took ~3.5x the
 /// time. G is summed like the covariance (float products over at most kBlockRows columns, the
 /// blocks added in double), so its error has the covariance's bound relative to the trace.
-/// The axes are orthonormal to within Lanczos' residual (1e-5 |lambda|): 1.2-2.3e-6 measured on
+/// The axes are orthonormal to within Lanczos' residual (1e-5 |lambda|): 0.8-3.6e-6 measured on
 /// 86_01 and 86_09 at 30 and 120 fps, below the float projection's rounding.
 LeadingEigenpairs leadingCovarianceEigenpairsFromGram(const Eigen::MatrixXf& sampled, int count)
 {

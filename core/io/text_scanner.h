@@ -106,17 +106,17 @@ inline bool TextScanner::parseShortDecimal(const char* first, const char* last, 
     const char* const integerBegin = p;
     while (p < last && unsigned(*p - '0') < 10u)
         mantissa = mantissa * 10 + unsigned(*p++ - '0');
-    int digits = int(p - integerBegin);
-    int exponent = 0;
+    std::ptrdiff_t digits = p - integerBegin, fraction = 0;
     if (p < last && *p == '.') {
         const char* const fractionBegin = ++p;
         while (p < last && unsigned(*p - '0') < 10u)
             mantissa = mantissa * 10 + unsigned(*p++ - '0');
-        exponent = -int(p - fractionBegin);
-        digits -= exponent;
+        fraction = p - fractionBegin;
+        digits += fraction;
     }
     if (digits == 0 || digits > 19)
         return false;
+    int exponent = -int(fraction);
     if (p < last && (*p == 'e' || *p == 'E')) {
         const char* q = p + 1;
         bool negativeExponent = false;

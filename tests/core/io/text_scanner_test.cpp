@@ -144,8 +144,8 @@ TEST(TextScanner, ShortDecimalFastPathDeclinesWhatItCannotDoExactly)
 {
     double v = 0.0;
     const char* stop = nullptr;
-    for (const char* text : {"nan", "inf", "", "-", ".", "1e", "1e+", "12345678901234567890", "9007199254740993", "1e23",
-                             "1e-23", "abc"}) {
+    for (const char* text : {"nan", "inf", "", "-", ".", "1e", "1e+", "12345678901234567890", "1.2345678901234567890",
+                             "9007199254740993", "1e23", "1e-23", "abc"}) {
         EXPECT_FALSE(TextScanner::parseShortDecimal(text, text + std::strlen(text), v, stop)) << text;
     }
     const char* text = "-88.1261 rest";
