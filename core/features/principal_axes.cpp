@@ -127,11 +127,10 @@ std::optional<Eigen::MatrixXd> projectOnPrincipalAxes(CentredRows& source, doubl
     // ||E||_2 <= (gamma_kBlockRows + 3u) trace(C), u = 2^-24 (derived in
     // feature_extractor_test.cpp; typically ~1e-6 relative). The axes and energy fractions barely
     // move: the chosen dimension and the cuts are unchanged on 86_01/86_09 at 30 and 120 fps.
-    // Only every step-th row enters the covariance (CentredRows::covarianceStep), rows
-    // 0, step, 2 step...; the clamp keeps at least two. Fewer sampled rows than columns: the
-    // rows themselves are kept (m x d < d x d) for the Gram path.
-    const Eigen::Index step = std::clamp<Eigen::Index>(source.covarianceStep(), 1, n - 1);
-    const Eigen::Index sampledRows = (n - 1) / step + 1;
+    // Only every step-th row enters the covariance (CentredRows::sampleStep), rows
+    // 0, step, 2 step.... Fewer sampled rows than columns: the rows themselves are kept
+    // (m x d < d x d) for the Gram path.
+    const Eigen::Index step = source.sampleStep(), sampledRows = source.sampleCount();
     const bool gramPath = sampledRows < d;
     Eigen::MatrixXd covariance;
     Eigen::MatrixXf blockCovariance, kept;

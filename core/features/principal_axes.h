@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+
 #include <optional>
 
 namespace motioncuts {
@@ -22,8 +24,15 @@ public:
     /// rows that change slowly from one to the next give nearly the same axes from a sample
     /// at a fraction of the cost. 1 (every row) unless the rows say otherwise.
     virtual Eigen::Index covarianceStep() const { return 1; }
-    /// Rows 0, step, 2 step... (step = covarianceStep()), all of them, into `sampled` (already
-    /// sized to their count x cols()), with the bits fill gives them, when the source already
+    /// covarianceStep() as the covariance uses it (at most rows() - 1: at least two rows are
+    /// read), and how many rows it reads: 0, step, 2 step...
+    Eigen::Index sampleStep() const
+    {
+        return std::clamp<Eigen::Index>(covarianceStep(), 1, std::max<Eigen::Index>(1, rows() - 1));
+    }
+    Eigen::Index sampleCount() const { return rows() > 0 ? (rows() - 1) / sampleStep() + 1 : 0; }
+    /// Rows 0, step, 2 step... (step = sampleStep()), all of them, into `sampled` (already
+    /// sized sampleCount() x cols()), with the bits fill gives them, when the source already
     /// holds them; false (nothing written) makes the caller read them through fill. Called at
     /// most once: a source may release them.
     virtual bool fillSampled(Eigen::MatrixXf& sampled)

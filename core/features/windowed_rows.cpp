@@ -52,8 +52,7 @@ WindowedRows::WindowedRows(const Eigen::MatrixXd& base, const std::vector<std::s
 
     // Pass 1: each windowed column's mean and spread (z-scoring), one base column at a time,
     // and the covariance's sample rows where the PCA takes its Gram path (fillSampled).
-    const Eigen::Index step = std::clamp<Eigen::Index>(covarianceStep(), 1, std::max<Eigen::Index>(1, m_n - 1));
-    const Eigen::Index sampledRows = m_n > 0 ? (m_n - 1) / step + 1 : 0;
+    const Eigen::Index step = sampleStep(), sampledRows = sampleCount();
     if (step > 1 && sampledRows < Eigen::Index(columns))
         m_sampled.resize(sampledRows, Eigen::Index(columns));
     std::vector<double> spread(columns, 0.0);
